@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(robodyn VERSION 0.1.0 LANGUAGES CXX)
+
+# Release is the default: -O2 must already be fast (DESIGN §5); -march=native is opt-in.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(ROBODYN_NATIVE "Compile with -march=native" OFF)
+option(ROBODYN_BUILD_TESTS "Build the tests" ON)
+option(ROBODYN_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(ROBODYN_BUILD_EXAMPLES "Build the examples" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(ROBODYN_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+include(cmake/robodyn.cmake)
+
+# Where the models shipped with the project live (tests and examples use it).
+set(ROBODYN_MODELS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/models)
+
+add_subdirectory(src/robodyn)
+add_subdirectory(apps)
+
+if(ROBODYN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ROBODYN_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+if(ROBODYN_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()

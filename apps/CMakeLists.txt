@@ -1,0 +1,17 @@
+# The `robodyn` command line: a thin main over the library (DESIGN §10). Each subcommand
+# lives in apps/robodyn/commands/<name>.cc and registers itself, so adding one touches no
+# shared file.
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+file(GLOB ROBODYN_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/robodyn/commands/*.cc)
+add_executable(robodyn robodyn/main.cc robodyn/command_registry.cc ${ROBODYN_COMMAND_SOURCES})
+target_include_directories(robodyn PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(robodyn PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json robodyn_common)
+# Commands link the modules they need; a module that is not built yet is simply absent.
+foreach(module IN ITEMS spatial model dynamics contact sim qp viz control lcm)
+  if(TARGET robodyn_${module})
+    target_link_libraries(robodyn PRIVATE robodyn_${module})
+  endif()
+endforeach()
+set_target_properties(robodyn PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

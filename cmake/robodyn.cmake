@@ -1,0 +1,38 @@
+# Helpers shared by every module, test and example.
+#
+# robodyn_module(NAME SOURCES ... DEPS ... [PUBLIC_LIBS ...])
+#   Defines library target robodyn_<NAME> (alias robodyn::<NAME>) from the files in
+#   src/robodyn/<NAME>/. DEPS are other robodyn modules (lower layers only, DESIGN §1).
+function(robodyn_module NAME)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
+  if(ARG_SOURCES)
+    add_library(robodyn_${NAME} ${ARG_SOURCES})
+    target_include_directories(robodyn_${NAME} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+    set(_scope PUBLIC)
+  else()
+    add_library(robodyn_${NAME} INTERFACE)
+    target_include_directories(robodyn_${NAME} INTERFACE ${PROJECT_SOURCE_DIR}/src)
+    set(_scope INTERFACE)
+  endif()
+  foreach(dep IN LISTS ARG_DEPS)
+    target_link_libraries(robodyn_${NAME} ${_scope} robodyn_${dep})
+  endforeach()
+  target_link_libraries(robodyn_${NAME} ${_scope} Eigen3::Eigen ${ARG_PUBLIC_LIBS})
+  if(ARG_PRIVATE_LIBS)
+    target_link_libraries(robodyn_${NAME} PRIVATE ${ARG_PRIVATE_LIBS})
+  endif()
+  add_library(robodyn::${NAME} ALIAS robodyn_${NAME})
+endfunction()
+
+# robodyn_test(NAME SOURCES ... LIBS ...)
+#   One GoogleTest executable; every TEST becomes its own CTest test.
+function(robodyn_test NAME)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  add_executable(${NAME} ${ARG_SOURCES})
+  target_link_libraries(${NAME} PRIVATE robodyn_test_support ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${NAME} PRIVATE ROBODYN_MODELS_DIR="${ROBODYN_MODELS_DIR}")
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  gtest_discover_tests(${NAME} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${ARG_TIMEOUT})
+endfunction()

@@ -1,0 +1,16 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Linked as objects so the malloc interposition always lands in each test executable.
+add_library(robodyn_test_support OBJECT support/allocation_counter.cc)
+target_include_directories(robodyn_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support
+                                                       ${PROJECT_SOURCE_DIR}/src)
+
+foreach(module IN ITEMS common spatial model dynamics contact sim qp viz control lcm apps)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
+
+# Layering (DESIGN §1): no module includes a header of a higher layer.
+add_test(NAME layering COMMAND ${PROJECT_SOURCE_DIR}/tools/check-layering ${PROJECT_SOURCE_DIR}/src/robodyn)

@@ -1,0 +1,67 @@
+// Interposes the C allocation functions for the test executable. libstdc++'s operator new
+// and Eigen's aligned allocator both end in malloc/posix_memalign, so counting here sees
+// every heap allocation. The real work is forwarded to glibc's __libc_* entry points.
+#include "allocation_counter.h"
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+void __libc_free(void*);
+}
+
+namespace {
+// Plain thread_local PODs: no dynamic initialization, safe to touch inside malloc.
+thread_local std::size_t t_allocations = 0;
+thread_local bool t_active = false;
+
+inline void note() {
+  if (t_active) ++t_allocations;
+}
+}  // namespace
+
+extern "C" {
+void* malloc(std::size_t n) {
+  note();
+  return __libc_malloc(n);
+}
+void* calloc(std::size_t n, std::size_t size) {
+  note();
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, std::size_t n) {
+  note();
+  return __libc_realloc(p, n);
+}
+void free(void* p) { __libc_free(p); }
+void* memalign(std::size_t alignment, std::size_t n) {
+  note();
+  return __libc_memalign(alignment, n);
+}
+void* aligned_alloc(std::size_t alignment, std::size_t n) {
+  note();
+  return __libc_memalign(alignment, n);
+}
+int posix_memalign(void** out, std::size_t alignment, std::size_t n) {
+  note();
+  void* p = __libc_memalign(alignment, n);
+  if (p == nullptr) return ENOMEM;
+  *out = p;
+  return 0;
+}
+}
+
+namespace robodyn::testing {
+
+AllocationCounter::AllocationCounter() : start_(t_allocations), was_active_(t_active) {
+  t_active = true;
+}
+AllocationCounter::~AllocationCounter() { t_active = was_active_; }
+std::size_t AllocationCounter::count() const { return t_allocations - start_; }
+
+}  // namespace robodyn::testing
