@@ -37,6 +37,11 @@ set(ROBODYN_MODELS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/models)
 add_subdirectory(src/robodyn)
 add_subdirectory(apps)
 
+# Peer libraries (MuJoCo, ...) wrapped for cross-checks in tests and side-by-side benchmarks.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/peers/CMakeLists.txt)
+  add_subdirectory(peers)
+endif()
+
 if(ROBODYN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -28,6 +28,9 @@ endfunction()
 #   One GoogleTest executable; every TEST becomes its own CTest test.
 function(robodyn_test NAME)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  if(NOT ARG_SOURCES)
+    return()  # a module folder whose tests are not written yet
+  endif()
   add_executable(${NAME} ${ARG_SOURCES})
   target_link_libraries(${NAME} PRIVATE robodyn_test_support ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${NAME} PRIVATE ROBODYN_MODELS_DIR="${ROBODYN_MODELS_DIR}")

@@ -1,0 +1,3 @@
+# Every *_test.cc in this folder is part of the module's test executable.
+file(GLOB ROBODYN_MODEL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+robodyn_test(robodyn_model_tests SOURCES ${ROBODYN_MODEL_TESTS} LIBS robodyn_model)
