@@ -27,6 +27,7 @@ struct Motion {
   Motion operator-() const { return tagged(-ang, -lin); }
   Motion operator*(const T& s) const { return tagged(ang * s, lin * s); }
   Motion& operator+=(const Motion& o) { ROBODYN_FRAME_CHECK(frame, o.frame); ang += o.ang; lin += o.lin; return *this; }
+  Motion& operator-=(const Motion& o) { ROBODYN_FRAME_CHECK(frame, o.frame); ang -= o.ang; lin -= o.lin; return *this; }
 
   /// Motion cross product self ×ₘ m (Featherstone eq. 2.31).
   Motion cross(const Motion& m) const {
@@ -56,6 +57,7 @@ struct Force {
   Force operator-() const { return tagged(-ang, -lin); }
   Force operator*(const T& s) const { return tagged(ang * s, lin * s); }
   Force& operator+=(const Force& o) { ROBODYN_FRAME_CHECK(frame, o.frame); ang += o.ang; lin += o.lin; return *this; }
+  Force& operator-=(const Force& o) { ROBODYN_FRAME_CHECK(frame, o.frame); ang -= o.ang; lin -= o.lin; return *this; }
   /// Power with a motion: W · V.
   T dot(const Motion<T>& m) const { ROBODYN_FRAME_CHECK(frame, m.frame); return ang.dot(m.ang) + lin.dot(m.lin); }
 

@@ -1,0 +1,300 @@
+// Validation, fixed-joint merging and flattening of a mechanism description.
+#include "robodyn/model/mechanism_builder.h"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <unordered_map>
+
+#include "robodyn/common/error.h"
+#include "robodyn/model/name_lookup.h"
+
+namespace robodyn {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+bool finite(const Transform<double>& X) { return X.R.allFinite() && X.p.allFinite(); }
+
+std::string fmt(double x) {
+  std::ostringstream os;
+  os.precision(6);
+  os << x;
+  return os.str();
+}
+
+// In-plane axes of a planar joint with unit normal n: the rotation taking ẑ to n applied to
+// x̂ and ŷ (so that e_x × e_y = n).
+void planar_axes(const Vec3<double>& n, Vec3<double>& ex, Vec3<double>& ey) {
+  const Vec3<double> z = Vec3<double>::UnitZ();
+  const Vec3<double> c = z.cross(n);
+  const double s = c.norm(), cosang = z.dot(n);
+  Mat3<double> R = Mat3<double>::Identity();
+  if (s > 1e-12) {
+    R = axis_angle_to_rotation<double>(c / s, std::atan2(s, cosang));
+  } else if (cosang < 0) {
+    R = axis_angle_to_rotation<double>(Vec3<double>::UnitX(), M_PI);
+  }
+  ex = R.col(0);
+  ey = R.col(1);
+}
+
+void fill_limits(const JointSpec& spec, int nq, int nv, JointLimits& out) {
+  auto sized = [&](const std::vector<double>& given, int n, double fallback, const char* what) {
+    if (given.empty()) return std::vector<double>(n, fallback);
+    if (static_cast<int>(given.size()) != n)
+      throw Error("joint '" + spec.name + "': " + what + " limits have " +
+                  std::to_string(given.size()) + " entries; expected " + std::to_string(n));
+    return given;
+  };
+  out.position_lower = sized(spec.limits.position_lower, nq, -kInf, "lower position");
+  out.position_upper = sized(spec.limits.position_upper, nq, kInf, "upper position");
+  out.velocity = sized(spec.limits.velocity, nv, kInf, "velocity");
+  out.effort = sized(spec.limits.effort, nv, kInf, "effort");
+}
+
+void coordinate_names(const Joint& j, std::vector<std::string>& q, std::vector<std::string>& v) {
+  const std::string& n = j.name;
+  switch (j.type) {
+    case JointType::fixed: break;
+    case JointType::revolute:
+    case JointType::prismatic:
+      q.push_back(n);
+      v.push_back(n);
+      break;
+    case JointType::floating:
+      for (const char* s : {"_qw", "_qx", "_qy", "_qz", "_x", "_y", "_z"}) q.push_back(n + s);
+      for (const char* s : {"_wx", "_wy", "_wz", "_vx", "_vy", "_vz"}) v.push_back(n + s);
+      break;
+    case JointType::planar:
+      for (const char* s : {"_x", "_y", "_theta"}) q.push_back(n + s);
+      for (const char* s : {"_vx", "_vy", "_w"}) v.push_back(n + s);
+      break;
+    case JointType::spherical:
+      for (const char* s : {"_qw", "_qx", "_qy", "_qz"}) q.push_back(n + s);
+      for (const char* s : {"_wx", "_wy", "_wz"}) v.push_back(n + s);
+      break;
+  }
+}
+
+Mat6<double> motion_subspace(const Joint& j) {
+  Mat6<double> S = Mat6<double>::Zero();
+  switch (j.type) {
+    case JointType::fixed: break;
+    case JointType::revolute: S.col(0).head<3>() = j.axis; break;
+    case JointType::prismatic: S.col(0).tail<3>() = j.axis; break;
+    case JointType::floating: S.setIdentity(); break;
+    case JointType::planar:
+      S.col(0).tail<3>() = j.planar_x;
+      S.col(1).tail<3>() = j.planar_y;
+      S.col(2).head<3>() = j.axis;
+      break;
+    case JointType::spherical: S.topLeftCorner<3, 3>().setIdentity(); break;
+  }
+  return S;
+}
+
+}  // namespace
+
+std::string inertia_problem(const SpatialInertia<double>& inertia) {
+  if (!std::isfinite(inertia.mass) || !inertia.h.allFinite() || !inertia.I.allFinite())
+    return "non-finite inertia";
+  if (!(inertia.mass > 0)) return "mass " + fmt(inertia.mass) + " is not positive";
+  const Mat3<double> Ic = inertia.inertia_about_com();
+  if ((Ic - Ic.transpose()).norm() > 1e-9 * (1 + Ic.norm())) return "inertia is not symmetric";
+  const Vec3<double> e = Eigen::SelfAdjointEigenSolver<Mat3<double>>(Ic).eigenvalues();
+  const std::string moments = "principal moments about the CoM (" + fmt(e[0]) + ", " +
+                              fmt(e[1]) + ", " + fmt(e[2]) + ")";
+  if (!(e[0] > 0)) return moments + " are not all positive";
+  // Triangle inequality with a relative slack for rounding of thin rods and disks.
+  if (e[2] > (e[0] + e[1]) * (1 + 1e-9)) return moments + " violate the triangle inequality";
+  return "";
+}
+
+MechanismBuilder::MechanismBuilder(std::string name) : name_(std::move(name)) {
+  bodies_.push_back(Body{"world", SpatialInertia<double>(), -1});
+}
+
+BodyId MechanismBuilder::add_body(const std::string& name, const SpatialInertia<double>& inertia) {
+  bodies_.push_back(Body{name, inertia, -1});
+  return static_cast<BodyId>(bodies_.size() - 1);
+}
+
+JointId MechanismBuilder::add_joint(const JointSpec& spec) {
+  joints_.push_back(spec);
+  return static_cast<JointId>(joints_.size() - 1);
+}
+
+FrameId MechanismBuilder::add_frame(const std::string& name, BodyId body,
+                                    const Transform<double>& X_BF) {
+  frames_.push_back(Frame{name, body, X_BF});
+  return static_cast<FrameId>(frames_.size() - 1);
+}
+
+void MechanismBuilder::add_visual(const Visual& visual) { visuals_.push_back(visual); }
+void MechanismBuilder::add_collision(const Collision& c) { collisions_.push_back(c); }
+void MechanismBuilder::add_loop_joint(const LoopJoint& joint) { loop_joints_.push_back(joint); }
+
+BodyId MechanismBuilder::find_body(const std::string& name) const {
+  std::vector<std::string> names;
+  for (const auto& b : bodies_) names.push_back(b.name);
+  return find_name_or_throw(name, names, "body");
+}
+
+Mechanism MechanismBuilder::build(const BuildOptions& options) const {
+  const int nb = num_bodies();
+  // --- structure: unique names, one parent joint per body, everything reaches the world.
+  std::unordered_map<std::string, int> seen;
+  for (int b = 0; b < nb; ++b)
+    if (!seen.emplace(bodies_[b].name, b).second)
+      throw Error("duplicate body name '" + bodies_[b].name + "'");
+  seen.clear();
+  std::vector<int> joint_of_child(nb, -1);
+  std::vector<std::vector<int>> child_joints(nb);
+  for (int j = 0; j < static_cast<int>(joints_.size()); ++j) {
+    const JointSpec& s = joints_[j];
+    if (!seen.emplace(s.name, j).second) throw Error("duplicate joint name '" + s.name + "'");
+    if (s.parent < 0 || s.parent >= nb || s.child <= 0 || s.child >= nb || s.parent == s.child)
+      throw Error("joint '" + s.name + "': invalid parent/child body ids " +
+                  std::to_string(s.parent) + "/" + std::to_string(s.child));
+    if (joint_of_child[s.child] >= 0)
+      throw Error("body '" + bodies_[s.child].name + "' has two parent joints: '" +
+                  joints_[joint_of_child[s.child]].name + "' and '" + s.name + "'");
+    if (!finite(s.X_PJ)) throw Error("joint '" + s.name + "': non-finite joint pose");
+    joint_of_child[s.child] = j;
+    child_joints[s.parent].push_back(j);
+  }
+  // Depth-first preorder from the world: subtrees are contiguous.
+  std::vector<int> order;
+  order.reserve(nb);
+  std::vector<int> stack{0};
+  std::vector<char> visited(nb, 0);
+  while (!stack.empty()) {
+    const int b = stack.back();
+    stack.pop_back();
+    if (visited[b]) continue;
+    visited[b] = 1;
+    order.push_back(b);
+    for (auto it = child_joints[b].rbegin(); it != child_joints[b].rend(); ++it)
+      stack.push_back(joints_[*it].child);
+  }
+  for (int b = 1; b < nb; ++b)
+    if (!visited[b])
+      throw Error("body '" + bodies_[b].name + "' is not connected to the world" +
+                  (joint_of_child[b] < 0 ? " (no parent joint)" : " (part of a cycle)"));
+
+  // --- merging: each body is hosted by itself or by the nearest unmerged ancestor.
+  std::vector<int> host(nb, 0);
+  std::vector<Transform<double>> X_host(nb);  // pose of the body frame in its host's frame
+  for (int b : order) {
+    if (b == 0) continue;
+    const JointSpec& s = joints_[joint_of_child[b]];
+    if (s.type == JointType::fixed && options.merge_fixed_joints) {
+      host[b] = host[s.parent];
+      X_host[b] = X_host[s.parent] * s.X_PJ;
+    } else {
+      host[b] = b;
+    }
+  }
+  Mechanism m;
+  m.name_ = name_;
+  m.gravity_ = gravity_;
+  std::vector<int> new_id(nb, -1);
+  for (int b : order)
+    if (host[b] == b) {
+      new_id[b] = static_cast<int>(m.bodies_.size());
+      m.bodies_.push_back(Body{bodies_[b].name, SpatialInertia<double>(), -1});
+    }
+  for (int b : order) m.bodies_[new_id[host[b]]].inertia += transform(bodies_[b].inertia, X_host[b]);
+
+  // --- joints in body order.
+  m.parent_.assign(m.bodies_.size(), -1);
+  for (int b : order) {
+    if (b == 0 || host[b] != b) continue;
+    const JointSpec& s = joints_[joint_of_child[b]];
+    Joint j;
+    j.name = s.name;
+    j.type = s.type;
+    j.parent = new_id[host[s.parent]];
+    j.child = new_id[b];
+    j.X_PJ = X_host[s.parent] * s.X_PJ;
+    j.nq = joint_nq(s.type);
+    j.nv = joint_nv(s.type);
+    if (s.type == JointType::revolute || s.type == JointType::prismatic ||
+        s.type == JointType::planar) {
+      const double n = s.axis.norm();
+      if (!(n > 1e-12) || !s.axis.allFinite())
+        throw Error("joint '" + s.name + "': axis must be a finite non-zero vector");
+      j.axis = s.axis / n;
+    }
+    if (s.type == JointType::planar) planar_axes(j.axis, j.planar_x, j.planar_y);
+    fill_limits(s, j.nq, j.nv, j.limits);
+    j.damping = s.damping;
+    j.friction = s.friction;
+    j.q_index = m.nq_;
+    j.v_index = m.nv_;
+    m.nq_ += j.nq;
+    m.nv_ += j.nv;
+    j.S = motion_subspace(j);
+    m.parent_[j.child] = j.parent;
+    m.bodies_[j.child].joint = static_cast<JointId>(m.joints_.size());
+    m.joints_.push_back(j);
+  }
+  for (const Joint& j : m.joints_) {
+    coordinate_names(j, m.q_names_, m.v_names_);
+    m.by_type_[static_cast<int>(j.type)].push_back(j.child - 1);
+    const int parent_joint = m.bodies_[j.parent].joint;
+    int parent_last_dof = -1;
+    for (int p = parent_joint; p >= 0 && parent_last_dof < 0; p = m.bodies_[m.joints_[p].parent].joint)
+      if (m.joints_[p].nv > 0) parent_last_dof = m.joints_[p].v_index + m.joints_[p].nv - 1;
+    for (int k = 0; k < j.nv; ++k) {
+      m.dof_parent_.push_back(k == 0 ? parent_last_dof : j.v_index + k - 1);
+      m.dof_body_.push_back(j.child);
+    }
+  }
+
+  // --- frames: body frames, merged links, user frames; then geometry.
+  for (const Body& b : m.bodies_) m.frames_.push_back(Frame{b.name, static_cast<int>(&b - m.bodies_.data()), {}});
+  for (int b : order)
+    if (host[b] != b) m.frames_.push_back(Frame{bodies_[b].name, new_id[host[b]], X_host[b]});
+  for (const Frame& f : frames_) {
+    if (f.body < 0 || f.body >= nb) throw Error("frame '" + f.name + "': invalid body id");
+    m.frames_.push_back(Frame{f.name, new_id[host[f.body]], X_host[f.body] * f.X_BF});
+  }
+  for (Visual v : visuals_) {
+    if (v.body < 0 || v.body >= nb) throw Error("visual '" + v.name + "': invalid body id");
+    v.X_BG = X_host[v.body] * v.X_BG;
+    v.body = new_id[host[v.body]];
+    m.visuals_.push_back(v);
+  }
+  for (Collision c : collisions_) {
+    if (c.body < 0 || c.body >= nb) throw Error("collision '" + c.name + "': invalid body id");
+    c.X_BG = X_host[c.body] * c.X_BG;
+    c.body = new_id[host[c.body]];
+    m.collisions_.push_back(c);
+  }
+  for (LoopJoint l : loop_joints_) {
+    if (l.body1 < 0 || l.body1 >= nb || l.body2 < 0 || l.body2 >= nb)
+      throw Error("loop joint '" + l.name + "': invalid body id");
+    l.X_1J = X_host[l.body1] * l.X_1J;
+    l.X_2J = X_host[l.body2] * l.X_2J;
+    l.body1 = new_id[host[l.body1]];
+    l.body2 = new_id[host[l.body2]];
+    m.loop_joints_.push_back(l);
+  }
+
+  // --- physical validity of every moving body (after merging, DESIGN §3).
+  for (size_t b = 1; b < m.bodies_.size(); ++b) {
+    const std::string problem = inertia_problem(m.bodies_[b].inertia);
+    if (problem.empty()) continue;
+    const std::string msg = "body '" + m.bodies_[b].name + "' (moved by joint '" +
+                            m.joints_[m.bodies_[b].joint].name + "'): " + problem +
+                            "; expected a physically valid inertia";
+    if (options.strict_inertia) throw Error(msg);
+    m.warnings_.push_back(msg);
+  }
+  return m;
+}
+
+}  // namespace robodyn

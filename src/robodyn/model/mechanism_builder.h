@@ -1,0 +1,60 @@
+// MechanismBuilder: the only way to make a Mechanism (DESIGN §3, builder → validate →
+// immutable). Add bodies, joints, frames and geometry in any order, then build():
+// validation (one tree rooted at the world, unique names, physically valid inertias on
+// moving bodies), optional merging of fixed joints, and flattening into topological order.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "robodyn/model/mechanism.h"
+
+namespace robodyn {
+
+struct BuildOptions {
+  /// Lump each fixed joint's child into its parent (inertia added, the child kept as a
+  /// Frame named after it with its geometry). RigidBodyDynamics.jl's default.
+  bool merge_fixed_joints = true;
+  /// Physically invalid inertias on moving bodies are errors; false makes them warnings.
+  bool strict_inertia = true;
+};
+
+class MechanismBuilder {
+ public:
+  explicit MechanismBuilder(std::string name = "robot");
+
+  static constexpr BodyId world() { return 0; }
+  const std::string& name() const { return name_; }
+
+  /// A body with its spatial inertia expressed in its own frame.
+  BodyId add_body(const std::string& name, const SpatialInertia<double>& inertia);
+  JointId add_joint(const JointSpec& spec);
+  FrameId add_frame(const std::string& name, BodyId body, const Transform<double>& X_BF);
+  void add_visual(const Visual& visual);
+  void add_collision(const Collision& collision);
+  void add_loop_joint(const LoopJoint& joint);
+  void set_gravity(const Vec3<double>& g) { gravity_ = g; }
+
+  int num_bodies() const { return static_cast<int>(bodies_.size()); }
+  BodyId find_body(const std::string& name) const;
+
+  /// Validates and builds; throws robodyn::Error naming the offending body/joint and values.
+  Mechanism build(const BuildOptions& options = {}) const;
+
+ private:
+  std::string name_;
+  std::vector<Body> bodies_;  // bodies_[0] is the world
+  std::vector<JointSpec> joints_;
+  std::vector<Frame> frames_;
+  std::vector<Visual> visuals_;
+  std::vector<Collision> collisions_;
+  std::vector<LoopJoint> loop_joints_;
+  Vec3<double> gravity_{0.0, 0.0, -9.81};
+};
+
+/// Why an inertia is not physical, or "" when it is: mass > 0, finite, rotational inertia
+/// about the centre of mass symmetric positive definite with principal moments satisfying
+/// the triangle inequality (each ≤ the sum of the other two).
+std::string inertia_problem(const SpatialInertia<double>& inertia);
+
+}  // namespace robodyn

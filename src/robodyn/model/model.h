@@ -1,0 +1,18 @@
+// The model module's map (DESIGN §12).
+//
+// Types:     Mechanism (immutable structure and parameters), MechanismBuilder, BuildOptions,
+//            Joint / JointSpec / JointType / JointLimits, LoopJoint, Body, Frame, Visual,
+//            Collision, Geometry.
+// Building:  MechanismBuilder::add_body / add_joint / add_frame / build;
+//            mechanism_from_urdf (urdf_mechanism.h); random_tree_mechanism (tests, benchmarks).
+// Joints:    joint_transform, velocity_to_configuration_derivative,
+//            configuration_derivative_to_velocity, normalize_configuration,
+//            zero_configuration, random_configuration (joint_kinematics.h).
+// Look-ups:  Mechanism::find_body / find_joint / find_frame throw with the closest names.
+#pragma once
+
+#include "robodyn/model/geometry.h"
+#include "robodyn/model/joint.h"
+#include "robodyn/model/joint_kinematics.h"
+#include "robodyn/model/mechanism.h"
+#include "robodyn/model/mechanism_builder.h"
