@@ -1,0 +1,141 @@
+// Visualizer: a MeshCat-protocol scene server running inside the user's process.
+//
+//   robodyn::viz::Visualizer viz;                       // serves http://127.0.0.1:7000/
+//   viz.set_object("/robot/base", viz::Box{{0.4, 0.2, 0.1}}, {.color = {1, 0, 0, 1}});
+//   viz.set_transform("/robot/base", X_WB);             // 4x4, the node's pose in its parent
+//   viz.flush();                                        // the browsers have everything
+//
+// The server keeps the scene (the last message per node and slot) and replays it to every
+// browser that connects, so a browser opened late, or reloaded, shows the current scene.
+// Every call may come from any thread; none waits for a browser except flush, sync and
+// capture_image. A browser that disconnects or stalls never blocks the program.
+#pragma once
+
+#include <Eigen/Core>
+#include <chrono>
+#include <condition_variable>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "robodyn/viz/animation.h"
+#include "robodyn/viz/geometry.h"
+#include "robodyn/viz/scene_tree.h"
+#include "robodyn/viz/static_html.h"
+#include "robodyn/viz/value.h"
+#include "robodyn/viz/web_server.h"
+
+namespace robodyn::viz {
+
+struct VisualizerOptions {
+  /// Interface to bind. 127.0.0.1 keeps the viewer private to this machine; "0.0.0.0"
+  /// exposes it (and the scene) to the network.
+  std::string host = "127.0.0.1";
+  /// nullopt: the first free port from 7000 upward; 0: any free port; else exactly this.
+  std::optional<int> port;
+  /// If set, files below this folder are served at /files/... (nothing outside it, ever).
+  std::filesystem::path files_root;
+  /// Largest frame accepted from a browser, bytes (a capture_image reply is a PNG in base64).
+  std::size_t max_inbound_frame = 32u << 20;
+  /// A browser further behind than this many bytes is disconnected (it gets the whole scene
+  /// again when it reconnects); nothing is ever dropped from a live connection.
+  std::size_t max_queued_bytes = 1u << 30;
+  /// Diagnostics (connections, bad frames). Default: one line on stderr per message.
+  LogFunction log;
+};
+
+/// A PNG rendered by a browser.
+struct CapturedImage {
+  std::vector<std::uint8_t> png;  // the file's bytes
+  int width = 0, height = 0;      // pixels, from the PNG header
+};
+
+class Visualizer {
+ public:
+  /// Starts the server thread; throws robodyn::Error when it cannot bind.
+  explicit Visualizer(VisualizerOptions options = {});
+  ~Visualizer();
+  Visualizer(const Visualizer&) = delete;
+  Visualizer& operator=(const Visualizer&) = delete;
+
+  /// "http://HOST:PORT/" — open it in a browser.
+  std::string url() const;
+  int port() const;
+
+  // ---- scene tree -----------------------------------------------------------------------
+  /// Places a three.js JSON object (geometry.h builds them) at `path/<object>`.
+  void set_object(std::string_view path, Value object);
+  void set_object(std::string_view path, const Geometry& geometry, const Material& material = {});
+  /// The node's pose X_PN in its parent node (column-major 4x4, z-up, metres).
+  void set_transform(std::string_view path, const Eigen::Matrix4d& X_PN);
+  /// Deletes the node and its subtree ("/" deletes everything the program added).
+  void remove(std::string_view path);
+  /// visible, color [r,g,b,a], opacity, position, quaternion [x,y,z,w], scale, or a dotted
+  /// chain such as "material.wireframe".
+  void set_property(std::string_view path, std::string_view property, Value value);
+  /// Replaces the animation (there is one at a time).
+  void set_animation(const Animation& animation);
+  /// Orbit the camera about p_WT (z-up world).
+  void set_camera_target(const Eigen::Vector3d& p_WT);
+  /// Puts the camera at p_WC (z-up world) looking at the current target.
+  void set_camera_position(const Eigen::Vector3d& p_WC);
+  /// Any command map (validated, stored in the tree by its type, then sent). Throws
+  /// robodyn::Error for malformed commands.
+  void send(const Value& command);
+
+  // ---- browsers -------------------------------------------------------------------------
+  int browser_count() const;
+  /// Waits until `count` browsers are connected. False on timeout.
+  bool wait_for_browsers(int count, std::chrono::milliseconds timeout = std::chrono::seconds(30));
+  /// Waits until every queued message has been written to every browser's socket.
+  bool flush(std::chrono::milliseconds timeout = std::chrono::seconds(30));
+  /// Waits until every connected browser running robodyn's client confirms it has applied
+  /// all earlier commands (an echo round trip). False on timeout.
+  bool sync(std::chrono::milliseconds timeout = std::chrono::seconds(30));
+  /// Asks the oldest connected browser to render an xres × yres PNG (waits for a browser
+  /// if none is connected). Throws robodyn::Error on timeout or a bad reply.
+  CapturedImage capture_image(int xres = 1920, int yres = 1080,
+                              std::chrono::milliseconds timeout = std::chrono::seconds(30));
+
+  // ---- export ---------------------------------------------------------------------------
+  /// One self-contained HTML document replaying the current scene and animation offline.
+  std::string static_html(StaticHtmlStats* stats = nullptr) const;
+  void write_static_html(const std::filesystem::path& file) const;
+  /// The messages a new browser would get, in order (tests and export use it).
+  std::vector<Message> replay_messages() const;
+  /// Bytes of the stored scene.
+  std::size_t scene_bytes() const;
+
+  /// Test hook: drops one browser's connection as if its network failed.
+  void disconnect_browser_for_testing(int index);
+
+ private:
+  void publish(const Value& command);
+  void publish_encoded(std::string_view type, std::string_view path, std::string_view property,
+                       std::vector<std::uint8_t> bytes);
+  void on_browser_message(std::uint64_t session, bool text, std::string_view payload);
+  void on_browser_closed(std::uint64_t session);
+  HttpReply on_http(std::string_view target) const;
+  void log(LogLevel level, std::string_view text) const;
+
+  VisualizerOptions options_;
+  mutable std::mutex tree_mutex_;  // lock order: server mutex, then this
+  SceneTree tree_;
+
+  std::mutex reply_mutex_;  // guards everything below
+  std::condition_variable reply_cv_;
+  std::uint64_t next_echo_ = 1;
+  std::map<std::uint64_t, std::uint64_t> echo_seen_;  // session → last echo id answered
+  std::mutex capture_call_mutex_;                     // one capture at a time
+  std::uint64_t capture_session_ = 0;
+  std::optional<std::vector<std::uint8_t>> capture_png_;
+  std::string capture_error_;
+
+  std::unique_ptr<WebServer> server_;  // last: stops (joins its thread) first
+};
+
+}  // namespace robodyn::viz

@@ -1,0 +1,90 @@
+// A small control panel: connection status, the scene tree with show/hide boxes, and
+// animation play/pause, reset and a time scrubber.
+const STYLE = `
+.robodyn-panel { position: absolute; top: 8px; right: 8px; width: 240px; max-height: calc(100% - 16px);
+  overflow: auto; background: rgba(20, 22, 28, 0.82); color: #eee; font: 12px/1.4 sans-serif;
+  border-radius: 6px; padding: 6px 8px; user-select: none; }
+.robodyn-panel h3 { margin: 6px 0 3px; font-size: 12px; font-weight: 600; cursor: pointer; }
+.robodyn-panel ul { list-style: none; margin: 0; padding-left: 12px; }
+.robodyn-panel > div > ul { padding-left: 0; }
+.robodyn-panel label { white-space: nowrap; }
+.robodyn-panel button { font-size: 11px; margin-right: 4px; }
+.robodyn-panel input[type=range] { width: 100%; }
+.robodyn-status-connected { color: #8f8; } .robodyn-status-reconnecting, .robodyn-status-connecting { color: #fc6; }
+.robodyn-status-disconnected { color: #f88; }
+`;
+
+function el(tag, attrs = {}, ...children) {
+  const e = document.createElement(tag);
+  Object.assign(e, attrs);
+  for (const c of children) e.append(c);
+  return e;
+}
+
+export class Panel {
+  constructor(viewer, container) {
+    this.viewer = viewer;
+    if (!document.getElementById('robodyn-panel-style')) {
+      document.head.append(el('style', { id: 'robodyn-panel-style', textContent: STYLE }));
+    }
+    container.style.position = container.style.position || 'relative';
+    this.status = el('span', { textContent: 'static' });
+    this.treeBox = el('div');
+    this.playButton = el('button', { textContent: 'play', onclick: () => viewer.playAnimation(!viewer.animationPlaying) });
+    this.resetButton = el('button', { textContent: 'reset', onclick: () => viewer.seekAnimation(0) });
+    this.timeLabel = el('span', { textContent: '' });
+    this.scrub = el('input', { type: 'range', min: 0, max: 1, step: 0.001, value: 0 });
+    this.scrub.addEventListener('input', () => {
+      viewer.playAnimation(false);
+      viewer.seekAnimation(Number(this.scrub.value) * viewer.animationDuration());
+    });
+    this.animationBox = el('div', {}, this.playButton, this.resetButton, this.timeLabel, this.scrub);
+    this.root = el('div', { className: 'robodyn-panel' },
+      el('div', {}, 'robodyn viewer · ', this.status),
+      el('h3', { textContent: 'Scene' }), this.treeBox,
+      el('h3', { textContent: 'Animation' }), this.animationBox);
+    container.append(this.root);
+    this.treeTimer = null;
+    viewer.on('tree', () => this.scheduleTree());
+    viewer.on('animation', () => this.updateAnimation());
+    this.scheduleTree();
+    this.updateAnimation();
+  }
+
+  setStatus(status) {
+    this.status.textContent = status;
+    this.status.className = `robodyn-status-${status}`;
+  }
+
+  // Rebuilding the list is cheap but not free: at most a few times a second.
+  scheduleTree() {
+    if (this.treeTimer) return;
+    this.treeTimer = setTimeout(() => { this.treeTimer = null; this.rebuildTree(); }, 200);
+  }
+
+  rebuildTree() {
+    const list = (node) => {
+      const ul = el('ul');
+      for (const child of node.children.values()) {
+        if (child.name === '<object>') continue;
+        const box = el('input', { type: 'checkbox', checked: child.object.visible });
+        box.addEventListener('change', () => { child.object.visible = box.checked; this.viewer.dirty = true; });
+        const li = el('li', {}, el('label', {}, box, ` ${child.name}`));
+        if ([...child.children.keys()].some((k) => k !== '<object>')) li.append(list(child));
+        ul.append(li);
+      }
+      return ul;
+    };
+    this.treeBox.replaceChildren(list(this.viewer.tree.root));
+  }
+
+  updateAnimation() {
+    const v = this.viewer;
+    const duration = v.animationDuration();
+    this.animationBox.style.display = duration > 0 ? '' : 'none';
+    this.playButton.textContent = v.animationPlaying ? 'pause' : 'play';
+    const t = v.animationTime();
+    this.timeLabel.textContent = `${t.toFixed(2)} / ${duration.toFixed(2)} s`;
+    if (duration > 0 && document.activeElement !== this.scrub) this.scrub.value = String(Math.min(1, t / duration));
+  }
+}

@@ -1,0 +1,82 @@
+// The HTTP + WebSocket server under Visualizer (Boost.Beast on one background thread).
+// Internal to the viz module: users talk to Visualizer.
+//
+// Threading: every public member may be called from any thread. One mutex guards the
+// browsers' send queues; `broadcast` runs the caller's update (the scene tree) under the same
+// mutex as a new browser's replay snapshot, so each browser sees every message exactly once
+// and in order.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "robodyn/viz/scene_tree.h"
+
+namespace robodyn::viz {
+
+enum class LogLevel { info, warning, error };
+using LogFunction = std::function<void(LogLevel, std::string_view)>;
+
+struct HttpReply {
+  int status = 404;
+  std::string content_type = "text/plain; charset=utf-8";
+  std::string body;
+  std::vector<std::pair<std::string, std::string>> headers;
+};
+
+struct WebServerOptions {
+  std::string host = "127.0.0.1";
+  std::optional<int> port;                    // nullopt: first free in [7000, 8000); 0: ephemeral
+  std::size_t max_inbound_frame = 16u << 20;  // bytes; larger frames close the connection
+  std::size_t max_queued_bytes = 1u << 30;    // per browser; further behind → disconnected
+  std::chrono::seconds idle_timeout{60};      // silent browser (no pong) → disconnected
+};
+
+struct WebServerHandlers {
+  /// Called under the server mutex when a browser's WebSocket opens: what to replay to it.
+  std::function<std::vector<Message>()> replay;
+  /// A frame from a browser (on the server thread). `text` tells a text frame from binary.
+  std::function<void(std::uint64_t session, bool text, std::string_view payload)> message;
+  /// A browser's WebSocket closed (on the server thread).
+  std::function<void(std::uint64_t session)> closed;
+  /// Answers a plain HTTP GET (target as sent, with its query).
+  std::function<HttpReply(std::string_view target)> http;
+  LogFunction log;
+};
+
+class WebServer {
+ public:
+  /// Binds and starts serving; throws robodyn::Error when the address or port is unusable.
+  WebServer(const WebServerOptions& options, WebServerHandlers handlers);
+  ~WebServer();
+  WebServer(const WebServer&) = delete;
+  WebServer& operator=(const WebServer&) = delete;
+
+  int port() const;
+  /// Runs `update` under the server mutex, then queues `m` to every open browser.
+  void broadcast(const Message& m, const std::function<void()>& update = {});
+  /// Queues `m` to one browser; false when it is not open.
+  bool send_to(std::uint64_t session, const Message& m);
+  /// Ids of the open browsers, oldest first.
+  std::vector<std::uint64_t> sessions() const;
+  /// Blocks until every browser's queue has been written to its socket (or the browser
+  /// closed). False on timeout.
+  bool flush(std::chrono::milliseconds timeout);
+  /// Blocks until at least `count` browsers are open. False on timeout.
+  bool wait_for_sessions(std::size_t count, std::chrono::milliseconds timeout);
+  /// Closes one browser's connection (tests use it to simulate a lost browser).
+  void close_session(std::uint64_t session);
+
+  struct Impl;
+
+ private:
+  std::shared_ptr<Impl> impl_;
+};
+
+}  // namespace robodyn::viz
