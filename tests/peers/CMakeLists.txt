@@ -4,7 +4,7 @@ if(NOT TARGET robodyn_mujoco_peer)
   return()
 endif()
 robodyn_test(robodyn_peers_tests
-  SOURCES mujoco_peer_acrobot_test.cc mujoco_peer_atlas_test.cc
+  SOURCES mujoco_peer_acrobot_test.cc mujoco_peer_cartpole_test.cc mujoco_peer_atlas_test.cc
   LIBS robodyn_mujoco_peer mujoco::mujoco tinyxml2::tinyxml2)
 
 # robodyn-bench's comparison table (benchmarks/dynamics/comparison_table.h).
@@ -13,6 +13,10 @@ if(TARGET benchmark::benchmark)
   robodyn_test(robodyn_bench_table_tests SOURCES comparison_table_test.cc LIBS benchmark::benchmark)
   target_include_directories(robodyn_bench_table_tests PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks/dynamics)
 endif()
+
+# The MuJoCo rows of robodyn-bench compute what their names say.
+robodyn_test(robodyn_bench_mujoco_rows_tests SOURCES mujoco_rows_test.cc LIBS robodyn_mujoco_peer)
+target_include_directories(robodyn_bench_mujoco_rows_tests PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks/dynamics)
 
 # The benchmark program runs and keeps --benchmark_format=json parseable (not a timing test:
 # it asserts nothing about times).
