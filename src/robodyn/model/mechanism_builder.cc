@@ -291,7 +291,7 @@ Mechanism MechanismBuilder::build(const BuildOptions& options) const {
     const std::string msg = "body '" + m.bodies_[b].name + "' (moved by joint '" +
                             m.joints_[m.bodies_[b].joint].name + "'): " + problem +
                             "; expected a physically valid inertia";
-    if (options.strict_inertia) throw Error(msg);
+    if (options.strict_inertia) throw InertiaError(msg, m.bodies_[b].name);
     m.warnings_.push_back(msg);
   }
   return m;

@@ -7,9 +7,21 @@
 #include <string>
 #include <vector>
 
+#include "robodyn/common/error.h"
 #include "robodyn/model/mechanism.h"
 
 namespace robodyn {
+
+/// Thrown by build() for a physically invalid inertia; names the offending body so that
+/// readers of model files can point at its line.
+class InertiaError : public Error {
+ public:
+  InertiaError(const std::string& message, std::string body) : Error(message), body_(std::move(body)) {}
+  const std::string& body() const { return body_; }
+
+ private:
+  std::string body_;
+};
 
 struct BuildOptions {
   /// Lump each fixed joint's child into its parent (inertia added, the child kept as a
