@@ -12,7 +12,8 @@ if(NOT IPOPT_FOUND)
 else()
   list(APPEND _qp_test_libs PkgConfig::IPOPT)
 endif()
-robodyn_test(robodyn_qp_tests SOURCES ${ROBODYN_QP_TESTS} LIBS ${_qp_test_libs})
+robodyn_test(robodyn_qp_tests SOURCES ${ROBODYN_QP_TESTS}
+             ${PROJECT_SOURCE_DIR}/benchmarks/qp/atlas_like_qp.cc LIBS ${_qp_test_libs})
 if(TARGET robodyn_qp_tests)
   target_include_directories(robodyn_qp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                       ${PROJECT_SOURCE_DIR}/benchmarks/qp)

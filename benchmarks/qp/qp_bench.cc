@@ -1,0 +1,127 @@
+// robodyn-qp-bench: the Atlas-shaped balancing QP (atlas_like_qp.h: 84 variables, 39
+// equalities, 48 two-sided bounds) re-solved at 3000 consecutive 2 ms steps, cold or warm,
+// with or without presolve. Each benchmark iteration is one step; the manual time is the
+// whole Problem::solve() (parameter evaluation + presolve + solver + expansion), and the
+// counters give min / median / p99 in µs of that and of the solver call alone, iterations,
+// active bounds and the worst KKT residual (checked ≤ 1e-9 at every step).
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "atlas_like_qp.h"
+#include "robodyn/qp/kkt.h"
+
+namespace {
+using namespace robodyn::qp;
+using Clock = std::chrono::steady_clock;
+constexpr int kSteps = 3000;
+constexpr double kKktLimit = 1e-9;
+
+// Forwards to the Goldfarb–Idnani solver and records the duration of each call.
+class TimedSolver final : public QpSolver {
+ public:
+  explicit TimedSolver(const GoldfarbIdnaniOptions& options) : solver_(options) {}
+  void reserve(int n, int me, int mi) override { solver_.reserve(n, me, mi); }
+  QpStatus solve(const DenseQp& qp, QpSolution& solution) override {
+    const auto start = Clock::now();
+    const QpStatus status = solver_.solve(qp, solution);
+    last_us = std::chrono::duration<double, std::micro>(Clock::now() - start).count();
+    return status;
+  }
+  void forget_warm_start() override { solver_.forget_warm_start(); }
+  std::string_view name() const override { return "timed goldfarb-idnani"; }
+  double last_us = 0;
+
+ private:
+  GoldfarbIdnaniSolver solver_;
+};
+
+double percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, std::size_t(p * double(v.size() - 1) + 0.5))];
+}
+
+struct Row {
+  std::string name;
+  double solver_min, solver_median, solver_p99, total_min, total_median, total_p99;
+  double iterations_median, iterations_max, active_median, active_max, kkt;
+};
+std::vector<Row> g_rows;
+
+void atlas_qp(benchmark::State& state, const char* name, bool warm, bool presolve) {
+  bench::AtlasLikeModel model(1);
+  ProblemOptions options;
+  options.presolve = presolve;
+  options.solver.warm_start = warm;
+  bench::AtlasLikeQp qp = bench::build_atlas_like_qp(model, options);
+  auto timed_owner = std::make_unique<TimedSolver>(options.solver);
+  TimedSolver* timed = timed_owner.get();
+  qp.problem.set_solver(std::move(timed_owner));
+  qp.problem.solve();  // first solve: the set-up pass
+  std::vector<double> solver_us, total_us, iterations, active;
+  solver_us.reserve(kSteps), total_us.reserve(kSteps), iterations.reserve(kSteps), active.reserve(kSteps);
+  double worst_kkt = 0;
+  for (auto _ : state) {
+    model.step();
+    const auto start = Clock::now();
+    qp.problem.solve();
+    const double us = std::chrono::duration<double, std::micro>(Clock::now() - start).count();
+    state.SetIterationTime(us * 1e-6);
+    if (qp.problem.status() != QpStatus::kOptimal) {
+      state.SkipWithError(std::string(qp.problem.message()).c_str());
+      return;
+    }
+    const double kkt = kkt_residuals(qp.problem.qp(), qp.problem.solution()).max();
+    worst_kkt = std::max(worst_kkt, kkt);
+    total_us.push_back(us);
+    solver_us.push_back(timed->last_us);
+    iterations.push_back(qp.problem.iterations());
+    const auto y = qp.problem.solution().var_dual.segment(qp.rho.start(), qp.rho.size());
+    active.push_back(double((y.array() != 0.0).count()));
+  }
+  if (worst_kkt > kKktLimit) {
+    state.SkipWithError(("KKT residual " + std::to_string(worst_kkt) + " > 1e-9").c_str());
+    return;
+  }
+  Row row{name, percentile(solver_us, 0.0), percentile(solver_us, 0.5), percentile(solver_us, 0.99),
+          percentile(total_us, 0.0), percentile(total_us, 0.5), percentile(total_us, 0.99),
+          percentile(iterations, 0.5), percentile(iterations, 1.0), percentile(active, 0.5),
+          percentile(active, 1.0), worst_kkt};
+  state.counters["solver_min_us"] = row.solver_min;
+  state.counters["solver_median_us"] = row.solver_median;
+  state.counters["solver_p99_us"] = row.solver_p99;
+  state.counters["total_median_us"] = row.total_median;
+  state.counters["total_p99_us"] = row.total_p99;
+  state.counters["iter_median"] = row.iterations_median;
+  state.counters["iter_max"] = row.iterations_max;
+  state.counters["active_bounds_max"] = row.active_max;
+  state.counters["max_kkt"] = row.kkt;
+  g_rows.push_back(row);
+}
+
+BENCHMARK_CAPTURE(atlas_qp, cold_no_presolve, "cold_no_presolve", false, false)->Iterations(kSteps)->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(atlas_qp, warm_no_presolve, "warm_no_presolve", true, false)->Iterations(kSteps)->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(atlas_qp, cold_presolve, "cold_presolve", false, true)->Iterations(kSteps)->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(atlas_qp, warm_presolve, "warm_presolve", true, true)->Iterations(kSteps)->UseManualTime()->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  std::printf("\nAtlas-shaped QP, %d steps, µs per solve (solver call | whole Problem::solve)\n", kSteps);
+  std::printf("| case | solver min | median | p99 | solve() min | median | p99 | iterations median/max | active bounds median/max | max KKT |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const Row& r : g_rows) {
+    std::printf("| %s | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.0f/%.0f | %.0f/%.0f | %.1e |\n",
+                r.name.c_str(), r.solver_min, r.solver_median, r.solver_p99, r.total_min, r.total_median,
+                r.total_p99, r.iterations_median, r.iterations_max, r.active_median, r.active_max, r.kkt);
+  }
+  return 0;
+}
