@@ -50,7 +50,7 @@ set(ROBODYN_VIZ_WEB_DIR ${VIZ_WEB_BIN} CACHE INTERNAL "Build folder of the viz w
 
 file(GLOB ROBODYN_VIZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 robodyn_module(viz SOURCES ${ROBODYN_VIZ_SOURCES} DEPS common PUBLIC_LIBS Boost::headers Threads::Threads)
-target_compile_definitions(robodyn_viz PRIVATE MSGPACK_NO_BOOST BOOST_BEAST_USE_STD_STRING_VIEW
+target_compile_definitions(robodyn_viz PRIVATE MSGPACK_NO_BOOST
                            "ROBODYN_VIZ_BUNDLE_FILE=\"${VIZ_BUNDLE}\"" "ROBODYN_VIZ_PAGE_FILE=\"${VIZ_WEB_SRC}/index.html\"")
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/web_assets.cc PROPERTIES
                             OBJECT_DEPENDS "${VIZ_BUNDLE};${VIZ_WEB_SRC}/index.html")
