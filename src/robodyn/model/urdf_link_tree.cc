@@ -30,11 +30,13 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 
 // ", closest: "x", "y"" listing up to three link names nearest to `name`, or "" if none.
 std::string closest_link_names(std::string_view name, const std::vector<UrdfLink>& links) {
-  constexpr std::size_t kMaxCompared = 256;  // names longer than this are not compared (cost)
+  // Bounds on the work for huge or hostile files: longer names and further links are not compared.
+  constexpr std::size_t kMaxComparedLength = 256;
+  constexpr std::size_t kMaxComparedLinks = 5000;
   std::vector<std::pair<std::size_t, const std::string*>> scored;
-  if (name.size() <= kMaxCompared) {
-    for (const UrdfLink& link : links) {
-      if (link.name.size() <= kMaxCompared) scored.emplace_back(edit_distance(name, link.name), &link.name);
+  if (name.size() <= kMaxComparedLength) {
+    for (std::size_t i = 0; i < links.size() && i < kMaxComparedLinks; ++i) {
+      if (links[i].name.size() <= kMaxComparedLength) scored.emplace_back(edit_distance(name, links[i].name), &links[i].name);
     }
   }
   const std::size_t count = std::min<std::size_t>(3, scored.size());

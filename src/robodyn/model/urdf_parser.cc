@@ -29,6 +29,8 @@ using urdf_detail::required_number;
 using urdf_detail::required_vector3;
 using urdf_detail::required_vector4;
 using urdf_detail::SourceContext;
+using urdf_detail::tag_name;
+using urdf_detail::printable;
 using urdf_detail::unique_child;
 using urdf_detail::vector3_or;
 using urdf_detail::XMLElement;
@@ -70,7 +72,7 @@ class UrdfReader {
     }
     const XMLElement* robot = xml_document.RootElement();
     if (robot == nullptr) context_.fail_at_line(0, "no root element; expected <robot name=\"…\">");
-    if (!named(robot, "robot")) context_.fail(robot, std::string("root element is <") + robot->Name() + ">; expected <robot>");
+    if (!named(robot, "robot")) context_.fail(robot, "root element is <" + tag_name(robot) + ">; expected <robot>");
     if (const XMLElement* second = robot->NextSiblingElement()) {
       context_.fail(second, "a second top-level element after <robot>; expected only one <robot>");
     }
@@ -80,9 +82,12 @@ class UrdfReader {
  private:
   static std::string tinyxml_error(const tinyxml2::XMLDocument& xml_document) {
     // ErrorStr() is "Error=NAME ErrorID=N (0x..) Line number=L[: detail]"; keep NAME and detail.
+    // The detail may quote raw input (newlines, megabytes): keep it printable and short.
     std::string text = xml_document.ErrorName();
     const std::string full = xml_document.ErrorStr();
-    if (const std::size_t colon = full.find(": "); colon != std::string::npos) text += ": " + full.substr(colon + 2);
+    if (const std::size_t colon = full.find(": "); colon != std::string::npos) {
+      text += ": " + printable(std::string_view(full).substr(colon + 2), 120);
+    }
     return text;
   }
 
@@ -198,7 +203,7 @@ class UrdfReader {
       context_.fail(geometry, "empty <geometry>; expected one of <box>, <cylinder>, <sphere>, <mesh>");
     }
     if (const XMLElement* second = shape->NextSiblingElement()) {
-      context_.fail(second, std::string("a second shape in <geometry> (<") + shape->Name() + "> on line " +
+      context_.fail(second, "a second shape in <geometry> (<" + tag_name(shape) + "> on line " +
                                 std::to_string(shape->GetLineNum()) + "); expected exactly one shape");
     }
     if (named(shape, "box")) {
@@ -225,7 +230,7 @@ class UrdfReader {
       }
       return mesh;
     }
-    context_.fail(shape, std::string("unknown geometry <") + shape->Name() +
+    context_.fail(shape, "unknown geometry <" + tag_name(shape) +
                              ">; expected one of <box>, <cylinder>, <sphere>, <mesh>");
   }
 
@@ -336,8 +341,8 @@ class UrdfReader {
     if (axis_element == nullptr) return Eigen::Vector3d::UnitX();
     const Eigen::Vector3d axis = vector3_or(context_, axis_element, "xyz", Eigen::Vector3d::UnitX());
     if (!uses_axis(type)) return Eigen::Vector3d::UnitX();
-    const double norm = axis.norm();
-    if (!(norm > 0.0) || !std::isfinite(norm)) {
+    const double norm = axis.stableNorm();  // no under- or overflow for tiny or huge components
+    if (!(norm > 0.0)) {
       context_.fail(axis_element, "zero axis " + quote_text(axis_element->Attribute("xyz")) + "; expected a non-zero " +
                                       "direction (it is normalized)");
     }

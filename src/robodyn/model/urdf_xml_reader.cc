@@ -66,29 +66,50 @@ std::string location(const std::string& source, int line) {
 
 }  // namespace
 
-std::string quote_text(std::string_view text) {
-  std::string out = "\"";
-  const bool cut = text.size() > kMaxQuotedLength;
-  for (char c : text.substr(0, kMaxQuotedLength)) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (byte < 0x20 || byte == 0x7f) {
-      char escape[8];
-      std::snprintf(escape, sizeof escape, "\\x%02x", byte);
-      out += escape;
-    } else {
-      out += c;
-    }
+// The length of `text` cut to at most `max_length` bytes without splitting a UTF-8 sequence.
+std::size_t cut_length(std::string_view text, std::size_t max_length) {
+  if (text.size() <= max_length) return text.size();
+  std::size_t length = max_length;
+  while (length > 0 && (static_cast<unsigned char>(text[length]) & 0xC0) == 0x80) --length;
+  return length;
+}
+
+// Appends `c`, escaping control characters (and quotes and backslashes if `in_quotes`).
+void append_escaped(std::string& out, char c, bool in_quotes) {
+  const auto byte = static_cast<unsigned char>(c);
+  if (in_quotes && (c == '"' || c == '\\')) {
+    out += '\\';
+    out += c;
+  } else if (byte < 0x20 || byte == 0x7f) {
+    char escape[8];
+    std::snprintf(escape, sizeof escape, "\\x%02x", byte);
+    out += escape;
+  } else {
+    out += c;
   }
-  out += cut ? "\"…" : "\"";
+}
+
+std::string printable(std::string_view text, std::size_t max_length) {
+  std::string out;
+  const std::size_t length = cut_length(text, max_length);
+  for (char c : text.substr(0, length)) append_escaped(out, c, /*in_quotes=*/false);
+  if (length < text.size()) out += "…";
   return out;
 }
 
+std::string quote_text(std::string_view text) {
+  std::string out = "\"";
+  const std::size_t length = cut_length(text, kMaxQuotedLength);
+  for (char c : text.substr(0, length)) append_escaped(out, c, /*in_quotes=*/true);
+  out += length < text.size() ? "\"…" : "\"";
+  return out;
+}
+
+std::string tag_name(const XMLElement* element) { return printable(element->Name()); }
+
 std::string describe(const XMLElement* element) {
   auto own = [](const XMLElement* e) {
-    std::string text = std::string("<") + e->Name();
+    std::string text = "<" + tag_name(e);
     for (const char* key : {"name", "link"}) {
       const char* value = e->Attribute(key);
       if (value != nullptr && *value != '\0') {
@@ -127,7 +148,7 @@ void SourceContext::warn(const XMLElement* element, std::string_view what) {
 }
 
 void SourceContext::note_unsupported(const XMLElement* element) {
-  const std::string name = element->Name();
+  const std::string name = tag_name(element);
   auto [it, inserted] = unsupported_.try_emplace(name);
   if (inserted) {
     it->second.first_line = element->GetLineNum();
@@ -159,7 +180,7 @@ std::string required_attribute(const SourceContext& context, const XMLElement* e
                                const char* name, bool allow_empty) {
   const char* value = element->Attribute(name);
   if (value == nullptr) {
-    context.fail(element, std::string("missing attribute ") + name + "; expected <" + element->Name() +
+    context.fail(element, std::string("missing attribute ") + name + "; expected <" + tag_name(element) +
                               " " + name + "=\"…\">");
   }
   if (!allow_empty && *value == '\0') {
@@ -236,7 +257,7 @@ const XMLElement* required_child(const SourceContext& context, const XMLElement*
   const XMLElement* child = unique_child(context, parent, name);
   if (child == nullptr) {
     context.fail(parent, std::string("missing <") + name + ">; expected one <" + name + "> inside <" +
-                             parent->Name() + ">");
+                             tag_name(parent) + ">");
   }
   return child;
 }

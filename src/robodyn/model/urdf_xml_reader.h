@@ -17,8 +17,13 @@ namespace robodyn::urdf_detail {
 
 using tinyxml2::XMLElement;
 
-/// `text` made safe for a one-line message: control characters escaped, long text cut short.
+/// `text` made safe for a one-line message: control characters escaped, text longer than
+/// `max_length` bytes cut short and marked with "…".
+std::string printable(std::string_view text, std::size_t max_length = 80);
+/// printable(text) in double quotes, with quotes and backslashes escaped.
 std::string quote_text(std::string_view text);
+/// The element's tag name, printable.
+std::string tag_name(const XMLElement* element);
 
 /// `<joint name="elbow">`, or `<origin> in <joint name="elbow">` for an unnamed element inside a
 /// named one: how messages refer to an element.

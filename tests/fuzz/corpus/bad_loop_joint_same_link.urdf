@@ -1,0 +1,1 @@
+<robot name="r"><link name="a"/><link name="b"/><joint name="j" type="fixed"><parent link="a"/><child link="b"/></joint><loop_joint name="l" type="revolute"><link1 link="a"/><link2 link="a"/></loop_joint></robot>

@@ -1,0 +1,6 @@
+<robot name="r">
+  <link name="a"/>
+  <?x
+  <link name="b"/>
+  ?>
+</robot>

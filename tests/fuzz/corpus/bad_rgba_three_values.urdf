@@ -1,0 +1,1 @@
+<robot name="r"><link name="a"><visual><material name="m"><color rgba="1 1 1"/></material><geometry><sphere radius="1"/></geometry></visual></link></robot>

@@ -1,0 +1,1 @@
+<robot name="r"><material name=""/><material name=""/><link name="a"><visual><geometry><sphere radius="0"/></geometry><material name=""/></visual></link><gazebo><gazebo><x/></gazebo></gazebo></robot>
