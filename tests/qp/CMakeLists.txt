@@ -20,3 +20,20 @@ if(TARGET robodyn_qp_tests)
   target_compile_definitions(robodyn_qp_tests PRIVATE
                              ROBODYN_QP_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data/qp")
 endif()
+
+# The command line: `robodyn qp-solve` on the hand-written QPS files.
+if(TARGET robodyn)
+  set(_qp_data ${PROJECT_SOURCE_DIR}/tests/data/qp)
+  add_test(NAME qp.cli.solve_json COMMAND robodyn qp-solve ${_qp_data}/hs35.qps --json)
+  set_tests_properties(qp.cli.solve_json PROPERTIES PASS_REGULAR_EXPRESSION
+    "\"iterations\": [0-9]+,.*\"m\": 1,.*\"n\": 3,.*\"objective\": 0\\.1111111111.*\"status\": \"optimal\"")
+  add_test(NAME qp.cli.solve_text COMMAND robodyn qp-solve ${_qp_data}/hs76.qps)
+  set_tests_properties(qp.cli.solve_text PROPERTIES PASS_REGULAR_EXPRESSION
+    "status: +optimal.*objective: +-4\\.68181818")
+  # A malformed file: one line on stderr with file:line, non-zero exit.
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/malformed.qps "NAME BAD\nROWS\n N obj\nCOLUMNS\n    x c9 1\nENDATA\n")
+  add_test(NAME qp.cli.malformed COMMAND robodyn qp-solve ${CMAKE_CURRENT_BINARY_DIR}/malformed.qps)
+  set_tests_properties(qp.cli.malformed PROPERTIES WILL_FAIL TRUE)
+  add_test(NAME qp.cli.malformed_message COMMAND sh -c "$<TARGET_FILE:robodyn> qp-solve ${CMAKE_CURRENT_BINARY_DIR}/malformed.qps 2>&1; true")
+  set_tests_properties(qp.cli.malformed_message PROPERTIES PASS_REGULAR_EXPRESSION "malformed.qps:5: unknown row 'c9'")
+endif()
