@@ -117,7 +117,7 @@ TEST(UrdfErrors, UnknownParentOrChildLink) {
   </joint>
 </robot>)",
                  4, "bad.urdf:4: <joint name=\"elbow\">: unknown parent link \"base\"; expected the name of a <link> "
-                    "(closest: \"lower_link\", \"upper_link\")");
+                    "(closest: \"upper_link\", \"lower_link\")");  // a tie: document order
   expect_failure(std::string(kLinks) + R"(  <joint name="elbow" type="revolute">
     <parent link="upper_link"/>
   </joint>

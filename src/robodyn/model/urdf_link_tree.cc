@@ -7,44 +7,27 @@
 #include <string>
 #include <unordered_map>
 
+#include "robodyn/model/name_lookup.h"
+
 namespace robodyn::urdf_detail {
 namespace {
 
 constexpr std::size_t kNamesListed = 6;  // longer lists of names in messages are cut short
 
-// Edit distance (insertions, deletions, substitutions) between a and b.
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
-// ", closest: "x", "y"" listing up to three link names nearest to `name`, or "" if none.
-std::string closest_link_names(std::string_view name, const std::vector<UrdfLink>& links) {
+// ", closest: "x", "y"" listing up to three link names nearest to `name` (name_lookup.h), or "".
+std::string closest_link_names(const std::string& name, const std::vector<UrdfLink>& links) {
   // Bounds on the work for huge or hostile files: longer names and further links are not compared.
   constexpr std::size_t kMaxComparedLength = 256;
   constexpr std::size_t kMaxComparedLinks = 5000;
-  std::vector<std::pair<std::size_t, const std::string*>> scored;
-  if (name.size() <= kMaxComparedLength) {
-    for (std::size_t i = 0; i < links.size() && i < kMaxComparedLinks; ++i) {
-      if (links[i].name.size() <= kMaxComparedLength) scored.emplace_back(edit_distance(name, links[i].name), &links[i].name);
-    }
+  if (name.size() > kMaxComparedLength) return "";
+  std::vector<std::string> candidates;
+  for (std::size_t i = 0; i < links.size() && i < kMaxComparedLinks; ++i) {
+    if (links[i].name.size() <= kMaxComparedLength) candidates.push_back(links[i].name);
   }
-  const std::size_t count = std::min<std::size_t>(3, scored.size());
-  std::partial_sort(scored.begin(), scored.begin() + count, scored.end(),
-                    [](const auto& a, const auto& b) { return a.first < b.first || (a.first == b.first && *a.second < *b.second); });
-  if (count == 0) return "";
+  const std::vector<std::string> closest = closest_names(name, candidates, 3);
+  if (closest.empty()) return "";
   std::string text = " (closest: ";
-  for (std::size_t i = 0; i < count; ++i) text += (i > 0 ? ", " : "") + quote_text(*scored[i].second);
+  for (std::size_t i = 0; i < closest.size(); ++i) text += (i > 0 ? ", " : "") + quote_text(closest[i]);
   return text + ")";
 }
 
