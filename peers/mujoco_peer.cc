@@ -24,7 +24,9 @@ constexpr const char* kDefaultFloatingName = "floating_base";
 
 // MuJoCo's default warning handler prints to stdout and writes MUJOCO_LOG.TXT into the
 // working directory; library code must not print to stdout (DESIGN §6).
-void warning_to_stderr(const char* message) { std::fprintf(stderr, "MuJoCo warning: %s\n", message); }
+void warning_to_stderr(const char* message) {
+  std::fprintf(stderr, "MuJoCo warning: %s\n", message);
+}
 
 // A temporary directory that is removed when the object goes out of scope.
 class TempDir {
@@ -50,9 +52,12 @@ class TempDir {
 
 std::string joint_kind_name(PeerJoint::Kind kind) {
   switch (kind) {
-    case PeerJoint::Kind::floating: return "floating";
-    case PeerJoint::Kind::revolute: return "revolute";
-    case PeerJoint::Kind::prismatic: return "prismatic";
+    case PeerJoint::Kind::floating:
+      return "floating";
+    case PeerJoint::Kind::revolute:
+      return "revolute";
+    case PeerJoint::Kind::prismatic:
+      return "prismatic";
   }
   return "?";
 }
@@ -60,7 +65,7 @@ std::string joint_kind_name(PeerJoint::Kind kind) {
 // Inertial data and fixed joints read from the URDF, to give MuJoCo exact inertias.
 struct UrdfInertial {
   double mass = 0;
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();       // link frame
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();      // link frame
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // about the CoM, link axes
 };
 struct UrdfFixedJoint {
@@ -144,8 +149,9 @@ void write_stripped_urdf(const std::string& urdf_path, bool floating,
       const char* type = e->Attribute("type");
       if (type && std::string(type) == "fixed" && child_link && parent_link) {
         const auto* origin = e->FirstChildElement("origin");
-        inertias.fixed_joints.push_back(
-            {parent_link, child_link, rpy_matrix(read_vec3(origin, "rpy")), read_vec3(origin, "xyz")});
+        inertias.fixed_joints.push_back({parent_link, child_link,
+                                         rpy_matrix(read_vec3(origin, "rpy")),
+                                         read_vec3(origin, "xyz")});
       }
     } else if (tag == "mujoco") {
       to_delete.push_back(e);  // replaced by ours below
@@ -299,8 +305,8 @@ MujocoPeer::MujocoPeer(const std::string& urdf_path, bool floating, std::vector<
     char error[1024] = "";
     model_ = mj_loadXML(copy.c_str(), nullptr, error, sizeof error);
     if (!model_) {
-      throw Error(urdf_path + ": MuJoCo rejected the model (geometry-stripped copy): " +
-                  std::string(error));
+      throw Error(urdf_path +
+                  ": MuJoCo rejected the model (geometry-stripped copy): " + std::string(error));
     }
   }
 
@@ -396,7 +402,8 @@ MujocoPeer::MujocoPeer(const std::string& urdf_path, bool floating, std::vector<
       vr += 1;
     }
   }
-  if (floating && free_map_ < 0) fail("the model is floating but no floating joint is listed first");
+  if (floating && free_map_ < 0)
+    fail("the model is floating but no floating joint is listed first");
   for (int j = 0; j < m->njnt; ++j) {
     if (!used[j]) {
       fail("MuJoCo joint '" + std::string(mj_id2name(m, mjOBJ_JOINT, j)) +
@@ -460,8 +467,8 @@ int MujocoPeer::body_id(const std::string& link_name) const {
 
 void MujocoPeer::check_q(const Eigen::VectorXd& q) const {
   if (q.size() != nq()) {
-    throw Error("MujocoPeer: q has " + std::to_string(q.size()) + " entries, expected nq = " +
-                std::to_string(nq()));
+    throw Error("MujocoPeer: q has " + std::to_string(q.size()) +
+                " entries, expected nq = " + std::to_string(nq()));
   }
   if (!q.allFinite()) throw Error("MujocoPeer: q has a NaN or infinite entry");
   if (free_map_ >= 0) {
@@ -480,7 +487,8 @@ void MujocoPeer::check_v(const Eigen::VectorXd& v, const char* what) const {
     throw Error("MujocoPeer: " + std::string(what) + " has " + std::to_string(v.size()) +
                 " entries, expected nv = " + std::to_string(nv()));
   }
-  if (!v.allFinite()) throw Error("MujocoPeer: " + std::string(what) + " has a NaN or infinite entry");
+  if (!v.allFinite())
+    throw Error("MujocoPeer: " + std::string(what) + " has a NaN or infinite entry");
 }
 
 void MujocoPeer::set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {

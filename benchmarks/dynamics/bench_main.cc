@@ -33,7 +33,8 @@ int main(int argc, char** argv) {
       cpu_time = value == "cpu";
       continue;
     }
-    if (arg.rfind("--benchmark_format=", 0) == 0) format = arg.substr(std::strlen("--benchmark_format="));
+    if (arg.rfind("--benchmark_format=", 0) == 0)
+      format = arg.substr(std::strlen("--benchmark_format="));
     args.push_back(argv[i]);
   }
   int n = static_cast<int>(args.size());

@@ -21,10 +21,14 @@ namespace robodyn::bench {
 
 /// The table's algorithms in the paper's order; others follow alphabetically.
 inline const std::vector<std::string>& canonical_algorithms() {
-  static const std::vector<std::string> names = {
-      "mass_matrix",          "dynamics_bias",           "inverse_dynamics",
-      "mass_matrix_and_bias", "forward_dynamics_cholesky", "forward_dynamics_aba",
-      "momentum_matrix",      "foot_jacobian"};
+  static const std::vector<std::string> names = {"mass_matrix",
+                                                 "dynamics_bias",
+                                                 "inverse_dynamics",
+                                                 "mass_matrix_and_bias",
+                                                 "forward_dynamics_cholesky",
+                                                 "forward_dynamics_aba",
+                                                 "momentum_matrix",
+                                                 "foot_jacobian"};
   return names;
 }
 
@@ -126,10 +130,14 @@ class ComparisonTable {
   }
   static double to_microseconds(benchmark::TimeUnit unit) {
     switch (unit) {
-      case benchmark::kNanosecond: return 1e-3;
-      case benchmark::kMicrosecond: return 1.0;
-      case benchmark::kMillisecond: return 1e3;
-      case benchmark::kSecond: return 1e6;
+      case benchmark::kNanosecond:
+        return 1e-3;
+      case benchmark::kMicrosecond:
+        return 1.0;
+      case benchmark::kMillisecond:
+        return 1e3;
+      case benchmark::kSecond:
+        return 1e6;
     }
     return 1.0;
   }

@@ -75,8 +75,8 @@ inline void forward_dynamics(const mjModel* m, mjData* d, const double* qpos, co
 /// The 3 x nv translational (world frame, of the body origin) and 3 x nv rotational
 /// (world frame) Jacobians of `body`: mj_kinematics + mj_comPos (mj_jac needs cdof and
 /// the subtree CoM) + mj_jacBody.
-inline void body_jacobian(const mjModel* m, mjData* d, const double* qpos, int body,
-                          double* jacp, double* jacr) {
+inline void body_jacobian(const mjModel* m, mjData* d, const double* qpos, int body, double* jacp,
+                          double* jacr) {
   mju_copy(d->qpos, qpos, m->nq);
   mj_kinematics(m, d);
   mj_comPos(m, d);

@@ -44,10 +44,9 @@ TEST(ComparisonTable, RowsInPaperOrderWithRatios) {
   t.add("BM_robodyn_forward_dynamics_aba", "", 6.0);
   t.add("BM_mujoco_forward_dynamics_cholesky", "", 8.0);
   t.add("BM_robodyn_momentum_matrix", "", 2.0);
-  EXPECT_EQ(t.algorithms(),
-            (std::vector<std::string>{"mass_matrix", "forward_dynamics_cholesky",
-                                      "forward_dynamics_aba", "momentum_matrix", "foot_jacobian",
-                                      "zeta_extra"}));
+  EXPECT_EQ(t.algorithms(), (std::vector<std::string>{"mass_matrix", "forward_dynamics_cholesky",
+                                                      "forward_dynamics_aba", "momentum_matrix",
+                                                      "foot_jacobian", "zeta_extra"}));
   const std::string text = t.format("title");
   auto row = [&](const std::string& name) {
     const auto start = text.find("\n" + name + " ");

@@ -77,8 +77,8 @@ class AcrobotPeer : public ::testing::Test {
 constexpr double kTol = 1e-12;
 
 TEST_F(AcrobotPeer, SizesAndNames) {
-  MujocoPeer peer(kAcrobot, false, {{"shoulder", PeerJoint::Kind::revolute},
-                                    {"elbow", PeerJoint::Kind::revolute}});
+  MujocoPeer peer(kAcrobot, false,
+                  {{"shoulder", PeerJoint::Kind::revolute}, {"elbow", PeerJoint::Kind::revolute}});
   EXPECT_EQ(peer.nq(), 2);
   EXPECT_EQ(peer.nv(), 2);
   EXPECT_EQ(peer.mujoco_joint_names(), (std::vector<std::string>{"shoulder", "elbow"}));
@@ -86,8 +86,8 @@ TEST_F(AcrobotPeer, SizesAndNames) {
 }
 
 TEST_F(AcrobotPeer, MassMatrixBiasAndInverseDynamicsMatchClosedForm) {
-  MujocoPeer peer(kAcrobot, false, {{"shoulder", PeerJoint::Kind::revolute},
-                                    {"elbow", PeerJoint::Kind::revolute}});
+  MujocoPeer peer(kAcrobot, false,
+                  {{"shoulder", PeerJoint::Kind::revolute}, {"elbow", PeerJoint::Kind::revolute}});
   for (int trial = 0; trial < 20; ++trial) {
     const Eigen::Vector2d q = random2(), v = random2(), vdot = random2();
     peer.set_state(q, v);
@@ -104,8 +104,8 @@ TEST_F(AcrobotPeer, MassMatrixBiasAndInverseDynamicsMatchClosedForm) {
 }
 
 TEST_F(AcrobotPeer, JointOrderFollowsTheGivenNames) {
-  MujocoPeer peer(kAcrobot, false, {{"elbow", PeerJoint::Kind::revolute},
-                                    {"shoulder", PeerJoint::Kind::revolute}});
+  MujocoPeer peer(kAcrobot, false,
+                  {{"elbow", PeerJoint::Kind::revolute}, {"shoulder", PeerJoint::Kind::revolute}});
   const Eigen::Vector2d q = random2(), v = random2();
   peer.set_state(q.reverse(), v.reverse());  // robodyn order: elbow, shoulder
   const Eigen::Matrix2d M = p_.M(q);

@@ -98,8 +98,9 @@ TEST(AtlasPeer, KeepsUrdfInertiasOfLinksThatAreNotMerged) {
         R * Eigen::Map<const Eigen::Vector3d>(m->body_inertia + 3 * b).asDiagonal() * R.transpose();
     // The peer diagonalizes the URDF inertia with Eigen's symmetric eigen solver (residual
     // ~1e-16 relative); entries are <= 0.2 kg m^2, so 1e-15 absolute is ~40 roundings.
-    EXPECT_LT((I - in.inertia).cwiseAbs().maxCoeff(), 1e-15) << link << "\n" << I << "\nvs\n"
-                                                              << in.inertia;
+    EXPECT_LT((I - in.inertia).cwiseAbs().maxCoeff(), 1e-15) << link << "\n"
+                                                             << I << "\nvs\n"
+                                                             << in.inertia;
     ++checked;
   }
   EXPECT_GE(checked, 20);  // most of Atlas's 31 moving links have no fixed children
@@ -119,7 +120,8 @@ BodyInertia body_inertia(const mjModel* m, int b) {
   const double mass = m->body_mass[b];
   const Eigen::Matrix3d Ic =
       R * Eigen::Map<const Eigen::Vector3d>(m->body_inertia + 3 * b).asDiagonal() * R.transpose();
-  return {mass, mass * c, Ic + mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose())};
+  return {mass, mass * c,
+          Ic + mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose())};
 }
 
 TEST(AtlasPeer, ExactInertiasAgreeWithMujocosOwnFusionToItsPrecision) {
@@ -174,8 +176,7 @@ TEST_P(AtlasStates, InverseDynamicsOfForwardDynamicsReturnsTau) {
     const double scale = tau.norm() + peer.dynamics_bias().norm();
     EXPECT_LT((back - tau).norm(), 1e-9 * scale) << (back - tau).transpose();
     // and forward dynamics is M^-1 (tau - bias) with the peer's own M and bias.
-    const Eigen::VectorXd expected =
-        peer.mass_matrix().ldlt().solve(tau - peer.dynamics_bias());
+    const Eigen::VectorXd expected = peer.mass_matrix().ldlt().solve(tau - peer.dynamics_bias());
     EXPECT_LT((vdot - expected).norm(), 1e-9 * expected.norm());
   }
 }

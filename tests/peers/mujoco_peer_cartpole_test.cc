@@ -25,10 +25,14 @@ std::string write_cartpole() {
   std::ofstream out(path);
   out << "<robot name=\"cartpole\">\n"
          "  <link name=\"rail\"/>\n"
-         "  <link name=\"cart\"><inertial><mass value=\"" << mc << "\"/>"
-         "<inertia ixx=\"0.1\" iyy=\"0.1\" izz=\"0.1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>\n"
-         "  <link name=\"pole\"><inertial><origin xyz=\"0 0 " << -l << "\"/><mass value=\"" << mp
-      << "\"/><inertia ixx=\"0.03\" iyy=\"" << Ip << "\" izz=\"0.03\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>"
+         "  <link name=\"cart\"><inertial><mass value=\""
+      << mc
+      << "\"/>"
+         "<inertia ixx=\"0.1\" iyy=\"0.1\" izz=\"0.1\" ixy=\"0\" ixz=\"0\" "
+         "iyz=\"0\"/></inertial></link>\n"
+         "  <link name=\"pole\"><inertial><origin xyz=\"0 0 "
+      << -l << "\"/><mass value=\"" << mp << "\"/><inertia ixx=\"0.03\" iyy=\"" << Ip
+      << "\" izz=\"0.03\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>"
          "</inertial></link>\n"
          "  <joint name=\"slide\" type=\"prismatic\"><parent link=\"rail\"/><child link=\"cart\"/>"
          "<axis xyz=\"1 0 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"10\" velocity=\"1\"/>"

@@ -43,7 +43,9 @@ class MujocoRows : public ::testing::Test {
     }
     peer_.set_state(s_.q, s_.v);
   }
-  Eigen::Map<Eigen::VectorXd> vec(std::vector<double>& x) { return {x.data(), (Eigen::Index)x.size()}; }
+  Eigen::Map<Eigen::VectorXd> vec(std::vector<double>& x) {
+    return {x.data(), (Eigen::Index)x.size()};
+  }
 };
 
 TEST_F(MujocoRows, MassMatrix) {
@@ -70,7 +72,8 @@ TEST_F(MujocoRows, InverseDynamics) {
   std::vector<double> qacc(nv_), tau(nv_);
   for (int i = 0; i < 2; ++i) {
     peer_.to_mujoco_qacc(samples_[i].q, samples_[i].v, samples_[i].vdot, qacc.data());
-    mujoco_rows::inverse_dynamics(m_, d_, qpos_[i].data(), qvel_[i].data(), qacc.data(), tau.data());
+    mujoco_rows::inverse_dynamics(m_, d_, qpos_[i].data(), qvel_[i].data(), qacc.data(),
+                                  tau.data());
   }
   const Eigen::VectorXd expected = peer_.inverse_dynamics(s_.vdot);
   EXPECT_LT((peer_.from_mujoco_force(s_.q, tau.data()) - expected).norm(), kRel * expected.norm());
@@ -115,7 +118,8 @@ TEST_F(MujocoRows, FootJacobianMapsVelocitiesToTheFootTwist) {
   double twist[6];
   mj_objectVelocity(m_, d_, mjOBJ_XBODY, foot, twist, 0);
   const Eigen::Map<Eigen::VectorXd> qvel(qvel_[1].data(), nv_);
-  const Eigen::Vector3d w = Eigen::Map<Eigen::Vector3d>(twist), v = Eigen::Map<Eigen::Vector3d>(twist + 3);
+  const Eigen::Vector3d w = Eigen::Map<Eigen::Vector3d>(twist),
+                        v = Eigen::Map<Eigen::Vector3d>(twist + 3);
   EXPECT_LT((Jr * qvel - w).norm(), kRel * w.norm());
   EXPECT_LT((Jp * qvel - v).norm(), kRel * v.norm());
 }

@@ -16,7 +16,7 @@ namespace robodyn::peers::testing {
 
 struct UrdfInertial {
   double mass = 0;
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();       // in the link frame
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();      // in the link frame
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // about the CoM, link-frame axes
 };
 
