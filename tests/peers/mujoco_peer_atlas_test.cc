@@ -193,6 +193,34 @@ TEST_P(AtlasStates, KineticEnergyIsHalfVMV) {
   }
 }
 
+TEST_P(AtlasStates, KineticEnergyFromBodyVelocities) {
+  // An oracle that does not go through M: the sum over bodies of 1/2 m |v_c|^2 +
+  // 1/2 w^T I w, with each body's CoM velocity and angular velocity from MuJoCo's velocity
+  // kinematics, in the body's principal inertia frame (mj_objectVelocity on mjOBJ_BODY).
+  MujocoPeer peer(kAtlas, GetParam());
+  mjModel* m = peer.model();
+  mjData* d = peer.data();
+  Sampler s;
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::VectorXd q = s.q(peer), v = s.v(peer);
+    peer.set_state(q, v);
+    const double from_M = 0.5 * v.dot(peer.mass_matrix() * v);
+    peer.to_mujoco_qpos(q, d->qpos);
+    peer.to_mujoco_qvel(q, v, d->qvel);
+    mj_forward(m, d);
+    double sum = 0;
+    for (int b = 1; b < m->nbody; ++b) {
+      double twist[6];  // [w; v] of the CoM frame, in the CoM frame
+      mj_objectVelocity(m, d, mjOBJ_BODY, b, twist, 1);
+      sum +=
+          0.5 * m->body_mass[b] * (twist[3] * twist[3] + twist[4] * twist[4] + twist[5] * twist[5]);
+      for (int k = 0; k < 3; ++k) sum += 0.5 * m->body_inertia[3 * b + k] * twist[k] * twist[k];
+    }
+    // ~30 bodies, each a few dozen roundings of O(10) J terms: 1e-12 relative.
+    EXPECT_NEAR(from_M, sum, 1e-12 * sum);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(FixedAndFloating, AtlasStates, ::testing::Bool(),
                          [](const auto& info) { return info.param ? "floating" : "fixed"; });
 
