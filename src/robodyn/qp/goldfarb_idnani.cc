@@ -36,6 +36,10 @@ void GoldfarbIdnaniSolver::reserve(int n, int me, int mi) {
   factored_hessian_.setZero(n, n);
   cholesky_.setZero(n, n);
   j_initial_.setZero(n, n);
+  inverse_.setZero(n, n);
+  top_.assign(n, 0);
+  last_nonzero_.assign(me + mi, n - 1);
+  eq_order_.assign(me, 0);
   j_.setZero(n, n);
   r_.setZero(n, n);
   x_.setZero(n);
@@ -76,10 +80,17 @@ double GoldfarbIdnaniSolver::rhs(const DenseQp& qp, int c, int side) const {
 }
 
 void GoldfarbIdnaniSolver::compute_d(const DenseQp& qp, int c, int side) {
-  if (c < me_) {
-    d_.noalias() = j_.transpose() * qp.eq_matrix.row(c).transpose();
-  } else if (c < me_ + mi_) {
-    d_.noalias() = j_.transpose() * qp.ineq_matrix.row(c - me_).transpose();
+  if (c < me_ + mi_) {
+    const auto row = c < me_ ? qp.eq_matrix.row(c) : qp.ineq_matrix.row(c - me_);
+    const int last = last_nonzero_[c];
+    if (last >= n_ - 1) {
+      d_.noalias() = j_.transpose() * row.transpose();
+    } else {  // column k of J is zero above top_[k]; the row is zero after `last`
+      for (int k = 0; k < n_; ++k) {
+        const int t = top_[k];
+        d_[k] = t > last ? 0.0 : j_.col(k).segment(t, last - t + 1).dot(row.segment(t, last - t + 1));
+      }
+    }
     if (side < 0) d_ = -d_;
   } else {
     const int i = c - me_ - mi_;
@@ -106,7 +117,9 @@ bool GoldfarbIdnaniSolver::add_active(int c, int side) {
     Eigen::JacobiRotation<double> rotation;
     rotation.makeGivens(d_[i - 1], d_[i], &d_[i - 1]);
     d_[i] = 0.0;
-    j_.applyOnTheRight(i - 1, i, rotation);
+    const int t = std::min(top_[i - 1], top_[i]);
+    j_.block(t, i - 1, n - t, 2).applyOnTheRight(0, 1, rotation);
+    top_[i - 1] = top_[i] = t;
   }
   r_.col(q).head(q + 1) = d_.head(q + 1);
   active_[q] = c;
@@ -134,7 +147,9 @@ void GoldfarbIdnaniSolver::remove_active(int position) {
     if (j + 2 < q) {
       r_.block(j, j + 1, 2, q - j - 2).applyOnTheLeft(0, 1, rotation.adjoint());
     }
-    j_.applyOnTheRight(j, j + 1, rotation);
+    const int t = std::min(top_[j], top_[j + 1]);
+    j_.block(t, j, n_ - t, 2).applyOnTheRight(0, 1, rotation);
+    top_[j] = top_[j + 1] = t;
   }
   q_ = q - 1;
 }
@@ -178,7 +193,10 @@ bool GoldfarbIdnaniSolver::factor_hessian(const DenseQp& qp, QpSolution& solutio
   reused_factorization_ = false;
   factor_valid_ = false;
   factored_hessian_ = qp.hessian;
-  cholesky_.triangularView<Eigen::Lower>() = qp.hessian;
+  const int n = n_;
+  for (int j = 0; j < n; ++j) {  // L̃ factors the reversed lower triangle: P H P
+    for (int i = j; i < n; ++i) cholesky_(i, j) = qp.hessian(n - 1 - j, n - 1 - i);
+  }
   cholesky_.diagonal().array() += eps;
   Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(cholesky_);
   if (llt.info() != Eigen::Success) {
@@ -188,8 +206,21 @@ bool GoldfarbIdnaniSolver::factor_hessian(const DenseQp& qp, QpSolution& solutio
         eps > 0 ? " plus regularization" : "");
     return false;
   }
-  j_initial_.setIdentity();
-  cholesky_.triangularView<Eigen::Lower>().transpose().solveInPlace(j_initial_);
+  // L̃⁻¹ column by column (forward substitution on e_j, skipping the known zeros), then
+  // J₀ = U⁻ᵀ = P L̃⁻ᵀ P, i.e. J₀(i, j) = L̃⁻¹(n−1−j, n−1−i): lower triangular.
+  for (int j = 0; j < n; ++j) {
+    auto x = inverse_.col(j);
+    x.segment(j, n - j).setZero();
+    x[j] = 1.0;
+    for (int k = j; k < n; ++k) {
+      x[k] /= cholesky_(k, k);
+      if (k + 1 < n) x.segment(k + 1, n - k - 1) -= x[k] * cholesky_.col(k).segment(k + 1, n - k - 1);
+    }
+  }
+  j_initial_.setZero();
+  for (int j = 0; j < n; ++j) {
+    for (int i = j; i < n; ++i) j_initial_(i, j) = inverse_(n - 1 - j, n - 1 - i);
+  }
   factored_regularization_ = eps;
   factor_valid_ = true;
   return true;
@@ -254,16 +285,27 @@ QpStatus GoldfarbIdnaniSolver::solve(const DenseQp& qp, QpSolution& solution) {
 
   if (!factor_hessian(qp, solution)) return fail(QpStatus::kNotConvex);
 
-  // Unconstrained minimum x_free = −L⁻ᵀ L⁻¹ g.
-  x_free_ = -qp.linear;
-  cholesky_.triangularView<Eigen::Lower>().solveInPlace(x_free_);
-  cholesky_.triangularView<Eigen::Lower>().transpose().solveInPlace(x_free_);
+  // Unconstrained minimum x_free = −H⁻¹ g = −J₀ J₀ᵀ g.
+  work_.noalias() = j_initial_.triangularView<Eigen::Lower>().transpose() * qp.linear;
+  x_free_.noalias() = j_initial_.triangularView<Eigen::Lower>() * work_;
+  x_free_ = -x_free_;
   j_ = j_initial_;
+  for (int k = 0; k < n; ++k) top_[k] = k;
   q_ = 0;
   std::fill(state_.begin(), state_.end(), kInactive);
+  for (int c = 0; c < me + mi; ++c) {
+    const auto row = c < me ? qp.eq_matrix.row(c) : qp.ineq_matrix.row(c - me);
+    int last = n - 1;
+    while (last > 0 && row[last] == 0.0) --last;
+    last_nonzero_[c] = last;
+  }
 
-  // Equalities first (never dropped), then the previous active inequalities.
-  for (int i = 0; i < me; ++i) {
+  // Equalities first (never dropped; sparsest first), then the previous active inequalities.
+  for (int i = 0; i < me; ++i) eq_order_[i] = i;
+  std::sort(eq_order_.begin(), eq_order_.end(), [this](int a, int b) {
+    return last_nonzero_[a] != last_nonzero_[b] ? last_nonzero_[a] < last_nonzero_[b] : a < b;
+  });
+  for (int i : eq_order_) {
     compute_d(qp, i, 1);
     if (!add_active(i, 1)) state_[i] = kDependentEquality;
   }

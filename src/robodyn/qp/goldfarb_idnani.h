@@ -8,11 +8,16 @@
 // violated constraint at each step while keeping the multipliers of the active set
 // non-negative (dropping a constraint when a multiplier reaches zero), so every iterate is
 // the minimum of the objective on its active set. The factors are
-//   H = L Lᵀ (Cholesky, once per solve, skipped when H is bitwise unchanged),
-//   L⁻¹ N = Q [R; 0] for the active normals N, kept as J = L⁻ᵀ Q and the upper-triangular R,
-// and both are updated with Givens rotations when a constraint enters or leaves: O(n²) per
-// change and no refactorization. A bound's normal is a unit vector, so its product with J is
-// a row of J (O(n) instead of O(n²)).
+//   H = U Uᵀ (U upper triangular: the Cholesky factor of H with its variable order
+//   reversed; once per solve, skipped when H is bitwise unchanged),
+//   U⁻¹ N = Q [R; 0] for the active normals N, kept as J = U⁻ᵀ Q and the upper-triangular R,
+// and both are updated with Givens rotations when a constraint enters or leaves: O(n²) at
+// most per change and no refactorization. Taking U upper (rather than the paper's lower L)
+// makes the initial J lower triangular, so Jᵀn is zero below the last non-zero of n: a
+// constraint on the first variables (a bound, a sparse row) needs only a few rotations, and
+// each rotation only touches the rows of J below its columns' first non-zero (tracked per
+// column). Equalities are added sparsest first. A bound's normal is a unit vector, so its
+// product with J is a row of J.
 //
 // Hot start: the previous solve's active inequalities are added to the equalities, the
 // equality-constrained minimum on that set is computed directly from the factors, and
@@ -84,8 +89,9 @@ class GoldfarbIdnaniSolver final : public QpSolver {
   int n_ = -1, me_ = -1, mi_ = -1;
 
   Eigen::MatrixXd factored_hessian_;  // H of the last factorization (n×n), to detect reuse
-  Eigen::MatrixXd cholesky_;          // L of H + εI = L Lᵀ in the lower triangle (n×n)
-  Eigen::MatrixXd j_initial_;         // L⁻ᵀ (n×n)
+  Eigen::MatrixXd cholesky_;          // L̃ of P(H + εI)P = L̃ L̃ᵀ, P the order reversal (n×n)
+  Eigen::MatrixXd inverse_;           // L̃⁻¹ (n×n, lower triangle)
+  Eigen::MatrixXd j_initial_;         // U⁻ᵀ = P L̃⁻ᵀ P, lower triangular (n×n)
   bool factor_valid_ = false;
   bool reused_factorization_ = false;
   double factored_regularization_ = 0;
@@ -104,6 +110,9 @@ class GoldfarbIdnaniSolver final : public QpSolver {
   std::vector<int> active_;       // constraint id per active position (capacity n)
   std::vector<int8_t> active_side_;
   std::vector<int8_t> state_;     // per constraint id: 0 inactive, ±1 active side, 2 dependent equality
+  std::vector<int> top_;          // per column of J: first row that may be non-zero
+  std::vector<int> last_nonzero_; // per general row (equalities, then inequalities): last non-zero column
+  std::vector<int> eq_order_;     // equalities, sparsest (smallest last non-zero) first
   int q_ = 0;
 
   std::vector<int> previous_active_;  // hot start: active inequalities of the last optimum
