@@ -3,3 +3,17 @@
 robodyn_test(robodyn_viz_protocol_tests SOURCES protocol_test.cc LIBS robodyn_viz)
 robodyn_test(robodyn_viz_server_tests SOURCES server_test.cc LIBS robodyn_viz)
 target_compile_definitions(robodyn_viz_server_tests PRIVATE MSGPACK_NO_BOOST)
+
+# Real browser: node's test runner drives Debian's Chromium with playwright-core (installed by
+# the viz module's npm ci) against browser_fixture, a scripted scene server.
+add_executable(robodyn_viz_browser_fixture browser_fixture.cc)
+target_link_libraries(robodyn_viz_browser_fixture PRIVATE robodyn_viz)
+find_program(ROBODYN_CHROMIUM NAMES chromium chromium-browser)
+if(ROBODYN_VIZ_HAVE_WEB AND ROBODYN_CHROMIUM)
+  add_test(NAME viz.browser
+           COMMAND ${ROBODYN_NODE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/browser/viewer.test.cjs)
+  set_tests_properties(viz.browser PROPERTIES TIMEOUT 600 ENVIRONMENT
+    "NODE_PATH=${ROBODYN_VIZ_WEB_DIR}/node_modules;ROBODYN_CHROMIUM=${ROBODYN_CHROMIUM};ROBODYN_VIZ_FIXTURE=$<TARGET_FILE:robodyn_viz_browser_fixture>;ROBODYN_VIZ_SCREENSHOTS=${CMAKE_CURRENT_BINARY_DIR}/screenshots")
+else()
+  message(STATUS "viz: browser tests disabled (no npm-built client or no Chromium)")
+endif()

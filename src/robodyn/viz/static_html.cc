@@ -82,7 +82,7 @@ std::string static_html(const std::vector<Message>& messages, StaticHtmlStats* s
           "<style>html,body{margin:0;height:100%;overflow:hidden}#viewer{width:100%;height:100%}</style>\n"
           "</head>\n<body>\n<div id=\"viewer\"></div>\n<script>\n";
   html += escape_script(viewer_bundle());
-  html += "\n</script>\n<script>\nRobodynViewer.start_static(document.getElementById(\"viewer\"), {\n  blobs: [";
+  html += "\n</script>\n<script>\nwindow.robodyn_viewer = RobodynViewer.start_static(document.getElementById(\"viewer\"), {\n  blobs: [";
   for (std::size_t i = 0; i < blobs.order.size(); ++i) {
     html += i ? ",\n    \"" : "\n    \"";
     html += base64_encode(*blobs.order[i]);

@@ -211,6 +211,7 @@ HttpReply Visualizer::on_http(std::string_view target) const {
     return {200, "text/html; charset=utf-8", std::string(viewer_page()), {}};
   if (path == "/main.min.js" || path == "/static/main.min.js")
     return {200, "text/javascript; charset=utf-8", std::string(viewer_bundle()), {}};
+  if (path == "/favicon.ico") return {204, "image/x-icon", "", {}};
   if (path == "/download")
     return {200, "text/html; charset=utf-8", static_html(),
             {{"Content-Disposition", "attachment; filename=\"robodyn_scene.html\""}}};

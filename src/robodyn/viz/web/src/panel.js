@@ -8,6 +8,8 @@ const STYLE = `
 .robodyn-panel ul { list-style: none; margin: 0; padding-left: 12px; }
 .robodyn-panel > div > ul { padding-left: 0; }
 .robodyn-panel label { white-space: nowrap; }
+.robodyn-panel summary { cursor: pointer; }
+.robodyn-panel li { margin: 1px 0; }
 .robodyn-panel button { font-size: 11px; margin-right: 4px; }
 .robodyn-panel input[type=range] { width: 100%; }
 .robodyn-status-connected { color: #8f8; } .robodyn-status-reconnecting, .robodyn-status-connecting { color: #fc6; }
@@ -45,6 +47,7 @@ export class Panel {
       el('h3', { textContent: 'Animation' }), this.animationBox);
     container.append(this.root);
     this.treeTimer = null;
+    this.openState = new Map();  // path → folded or not, kept across rebuilds
     viewer.on('tree', () => this.scheduleTree());
     viewer.on('animation', () => this.updateAnimation());
     this.scheduleTree();
@@ -63,15 +66,27 @@ export class Panel {
   }
 
   rebuildTree() {
+    // Nodes with children fold (<details>); the viewer's own furniture starts folded.
+    const folded = new Set(['Lights', 'Cameras', 'Background']);
     const list = (node) => {
       const ul = el('ul');
       for (const child of node.children.values()) {
         if (child.name === '<object>') continue;
         const box = el('input', { type: 'checkbox', checked: child.object.visible });
         box.addEventListener('change', () => { child.object.visible = box.checked; this.viewer.dirty = true; });
-        const li = el('li', {}, el('label', {}, box, ` ${child.name}`));
-        if ([...child.children.keys()].some((k) => k !== '<object>')) li.append(list(child));
-        ul.append(li);
+        box.addEventListener('click', (e) => e.stopPropagation());
+        const label = el('label', {}, box, ` ${child.name}`);
+        const hasChildren = [...child.children.keys()].some((k) => k !== '<object>');
+        if (hasChildren) {
+          const key = child.path();
+          const open = this.openState.has(key) ? this.openState.get(key)
+            : !(node === this.viewer.tree.root && folded.has(child.name));
+          const details = el('details', { open }, el('summary', {}, label), list(child));
+          details.addEventListener('toggle', () => this.openState.set(key, details.open));
+          ul.append(el('li', {}, details));
+        } else {
+          ul.append(el('li', {}, label));
+        }
       }
       return ul;
     };

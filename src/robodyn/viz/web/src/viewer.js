@@ -67,10 +67,10 @@ export class Viewer {
     this.applyBackground();
     t.find('/Background');
     const lights = [
-      ['/Lights/AmbientLight', new THREE.AmbientLight(0xffffff, 0.6 * Math.PI)],
-      ['/Lights/FillLight', Object.assign(new THREE.DirectionalLight(0xffffff, 0.5 * Math.PI), {})],
-      ['/Lights/PointLightNegativeX', new THREE.PointLight(0xffffff, 1.0 * Math.PI, 0, 0)],
-      ['/Lights/PointLightPositiveX', new THREE.PointLight(0xffffff, 1.0 * Math.PI, 0, 0)],
+      ['/Lights/AmbientLight', new THREE.AmbientLight(0xffffff, 0.35 * Math.PI)],
+      ['/Lights/FillLight', new THREE.DirectionalLight(0xffffff, 0.3 * Math.PI)],
+      ['/Lights/PointLightNegativeX', new THREE.PointLight(0xffffff, 0.5 * Math.PI, 0, 0)],
+      ['/Lights/PointLightPositiveX', new THREE.PointLight(0xffffff, 0.5 * Math.PI, 0, 0)],
     ];
     for (const [path, light] of lights) t.find(`${path}/${OBJECT}`).setObject(light);
     t.find('/Lights/FillLight').object.position.set(-10, -10, 0);

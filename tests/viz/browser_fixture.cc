@@ -1,0 +1,130 @@
+// A scripted scene server for the real-browser tests (browser/viewer.test.cjs): starts a
+// Visualizer on an ephemeral port, prints "url <url>", then runs one command per stdin line
+// and answers one line each ("ok ...", or "error <message>").
+#include <Eigen/Geometry>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "robodyn/common/error.h"
+#include "robodyn/viz/visualizer.h"
+
+namespace viz = robodyn::viz;
+using namespace std::chrono_literals;
+
+namespace {
+
+Eigen::Matrix4d translation(double x, double y, double z) {
+  Eigen::Matrix4d X = Eigen::Matrix4d::Identity();
+  X.block<3, 1>(0, 3) << x, y, z;
+  return X;
+}
+
+// A unit cube as OBJ text and as ASCII STL (two triangles per face).
+std::string cube_obj() {
+  return "v -0.5 -0.5 -0.5\nv 0.5 -0.5 -0.5\nv 0.5 0.5 -0.5\nv -0.5 0.5 -0.5\n"
+         "v -0.5 -0.5 0.5\nv 0.5 -0.5 0.5\nv 0.5 0.5 0.5\nv -0.5 0.5 0.5\n"
+         "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\n"
+         "f 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n";
+}
+std::string cube_stl() {
+  const double v[8][3] = {{-.5, -.5, -.5}, {.5, -.5, -.5}, {.5, .5, -.5}, {-.5, .5, -.5},
+                          {-.5, -.5, .5},  {.5, -.5, .5},  {.5, .5, .5},  {-.5, .5, .5}};
+  const int f[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
+                        {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
+  std::ostringstream s;
+  s << "solid cube\n";
+  for (const auto& t : f) {
+    s << " facet normal 0 0 0\n  outer loop\n";
+    for (int k : t) s << "   vertex " << v[k][0] << ' ' << v[k][1] << ' ' << v[k][2] << '\n';
+    s << "  endloop\n endfacet\n";
+  }
+  s << "endsolid cube\n";
+  return s.str();
+}
+
+void run(viz::Visualizer& v, const std::string& line) {
+  std::istringstream in(line);
+  std::string cmd;
+  in >> cmd;
+  if (cmd == "camera") {  // look at the origin from +x, a little above
+    v.set_camera_target({0, 0, 0});
+    v.set_camera_position({3, 0, 0.6});
+  } else if (cmd == "hide_helpers") {  // grid and axes off, so colour counts see only our objects
+    v.set_property("/Grid", "visible", false);
+    v.set_property("/Axes", "visible", false);
+  } else if (cmd == "red_box") {
+    v.set_object("/test/box", viz::Box{{1, 1, 1}}, {.color = {1, 0, 0, 1}});
+  } else if (cmd == "delete_box") {
+    v.remove("/test/box");
+  } else if (cmd == "meshes") {  // an OBJ (green, at -y) and an STL (blue, at +y)
+    v.set_object("/test/obj", viz::MeshFile{"obj", cube_obj(), Eigen::Vector3d::Constant(0.8)},
+                 {.color = {0, 1, 0, 1}});
+    v.set_transform("/test/obj", translation(0, -0.8, 0));
+    v.set_object("/test/stl", viz::MeshFile{"stl", cube_stl(), Eigen::Vector3d::Constant(0.8)},
+                 {.color = {0, 0, 1, 1}});
+    v.set_transform("/test/stl", translation(0, 0.8, 0));
+  } else if (cmd == "animation") {  // /test/box slides from y = -1 to y = +1 over 2 s, repeating
+    viz::Animation anim(30);
+    anim.set_transform(0, "/test/box", translation(0, -1, 0));
+    anim.set_transform(60, "/test/box", translation(0, 1, 0));
+    anim.options.loop_mode = viz::LoopMode::repeat;
+    anim.options.repetitions = 1000;
+    v.set_animation(anim);
+  } else if (cmd == "stop_animation") {  // an empty clip replaces (and so stops) the old one
+    v.set_animation(viz::Animation());
+  } else if (cmd == "transform") {
+    double x, y, z;
+    in >> x >> y >> z;
+    v.set_transform("/test/box", translation(x, y, z));
+  } else if (cmd == "wait_browsers") {
+    int n = 1;
+    in >> n;
+    if (!v.wait_for_browsers(n, 60s)) throw robodyn::Error("no browser connected in 60 s");
+  } else if (cmd == "sync") {
+    if (!v.sync(60s)) throw robodyn::Error("sync timed out");
+  } else if (cmd == "capture") {
+    int w, h;
+    std::string file;
+    in >> w >> h >> file;
+    const auto image = v.capture_image(w, h, 60s);
+    std::ofstream(file, std::ios::binary).write(reinterpret_cast<const char*>(image.png.data()),
+                                                static_cast<std::streamsize>(image.png.size()));
+    std::cout << "ok " << image.width << ' ' << image.height << ' ' << image.png.size() << std::endl;
+    return;
+  } else if (cmd == "static") {
+    std::string file;
+    in >> file;
+    viz::StaticHtmlStats stats;
+    std::ofstream(file, std::ios::binary) << v.static_html(&stats);
+    std::cout << "ok " << stats.messages << ' ' << stats.unique_meshes << std::endl;
+    return;
+  } else if (cmd == "drop") {  // the server side of browser 0's connection fails
+    v.disconnect_browser_for_testing(0);
+  } else if (cmd == "browsers") {
+    std::cout << "ok " << v.browser_count() << std::endl;
+    return;
+  } else {
+    throw robodyn::Error("unknown fixture command '" + cmd + "'");
+  }
+  std::cout << "ok" << std::endl;
+}
+
+}  // namespace
+
+int main() {
+  viz::VisualizerOptions options;
+  options.port = 0;
+  viz::Visualizer v(options);
+  std::cout << "url " << v.url() << std::endl;
+  std::string line;
+  while (std::getline(std::cin, line)) {
+    if (line == "quit") break;
+    try {
+      run(v, line);
+    } catch (const std::exception& e) {
+      std::cout << "error " << e.what() << std::endl;
+    }
+  }
+  return 0;
+}
