@@ -11,6 +11,7 @@ DynamicsResult<T>::DynamicsResult(const Mechanism& m) {
   tau.setZero(nv);
   factor.setZero(nv, nv);
   rhs.setZero(nv);
+  velocities.resize(nb);
   accelerations.resize(nb);
   body_forces.resize(nb);
   articulated_inertia.resize(nb);

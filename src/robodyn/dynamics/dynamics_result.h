@@ -22,8 +22,9 @@ struct DynamicsResult {
   // Workspace (not part of the interface).
   MatX<T> factor;                          ///< tree-sparse LᵀDL factor of M (Featherstone 2005)
   VecX<T> rhs;                             ///< right-hand side of the solves
-  std::vector<Motion<T>> accelerations;    ///< per body, world
-  std::vector<Force<T>> body_forces;       ///< per body, world
+  std::vector<Motion<T>> velocities;       ///< per body (RNEA: body frame)
+  std::vector<Motion<T>> accelerations;    ///< per body (RNEA: body frame; ABA: world)
+  std::vector<Force<T>> body_forces;       ///< per body (RNEA: body frame; ABA: world)
   std::vector<Mat6<T>> articulated_inertia;  ///< ABA, per body, world
   Mat6X<T> U;                              ///< ABA: IA S per velocity coordinate
   MatX<T> D_inv;                           ///< ABA: (Sᵀ IA S)⁻¹ blocks per joint (6 × 6 each)

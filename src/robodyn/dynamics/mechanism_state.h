@@ -1,6 +1,7 @@
 // MechanismState<T>: the coordinates q, v, s of a Mechanism and the kinematic caches the
 // algorithms share (DESIGN §3). Caches are computed by stage on first use after q or v
 // change; nothing is ever silently stale:
+//   joints      parent-to-child transforms X_λ(b)b (used by the body-frame RNEA)
 //   positions   body poses X_WB, motion subspaces S_W (6 × nv) and inertias in world
 //   velocities  body twists V_WB and velocity-product accelerations in world
 //   composite   composite-rigid-body inertias in world
@@ -45,11 +46,15 @@ class MechanismState {
   /// Normalizes quaternions in q.
   void normalize_q();
   /// Marks every cache stale (RBD.jl's setdirty!).
-  void invalidate() { positions_ok_ = velocities_ok_ = composite_ok_ = false; }
+  void invalidate() { joints_ok_ = positions_ok_ = velocities_ok_ = composite_ok_ = false; }
   void invalidate_velocities() { velocities_ok_ = false; }
 
   // --- cached kinematics (computed on demand) ---------------------------------------
   const Transform<T>& X_WB(BodyId b) { update_positions(); return X_WB_[b]; }
+  /// Pose of body b in its parent body's frame, X_λ(b)b = X_PJ X_J(q).
+  const Transform<T>& X_parent_child(BodyId b) { update_joint_transforms(); return X_PB_[b]; }
+  /// Motion subspace of body b's joint in the body's own frame (first nv columns).
+  const Mat6<T>& S_child(BodyId b) const { return S_child_[b - 1]; }
   /// Motion subspaces of all joints in world, one column per velocity coordinate.
   const Mat6X<T>& S_W() { update_positions(); return S_W_; }
   const SpatialInertia<T>& inertia_W(BodyId b) { update_positions(); return inertia_W_[b]; }
@@ -62,6 +67,7 @@ class MechanismState {
   /// Inertia of the subtree rooted at body b, in world.
   const SpatialInertia<T>& composite_inertia_W(BodyId b) { update_composite(); return composite_W_[b]; }
 
+  void update_joint_transforms();
   void update_positions();
   void update_velocities();
   void update_composite();
@@ -74,16 +80,21 @@ class MechanismState {
  private:
   const Mechanism* mechanism_;
   VecX<T> q_, v_, s_;
-  bool positions_ok_ = false, velocities_ok_ = false, composite_ok_ = false;
+  bool joints_ok_ = false, positions_ok_ = false, velocities_ok_ = false, composite_ok_ = false;
 
   // parameters
   std::vector<SpatialInertia<T>> inertia_B_;
   std::vector<Transform<T>> X_PJ_;
   std::vector<Vec3<T>> axis_;  // per joint (revolute/prismatic axis)
+  // Revolute joints about ±x, ±y, ±z: coordinate axis k (−1 if general) and the sign; and
+  // whether the joint frame is only translated from the parent (R_PJ = 1, most URDFs).
+  std::vector<signed char> axis_k_, pj_pure_translation_;
+  std::vector<double> axis_sign_;
   std::vector<Mat6<T>> S_child_;  // per joint, first nv columns
   Vec3<T> gravity_;
 
   // caches
+  std::vector<Transform<T>> X_PB_;
   std::vector<Transform<T>> X_WB_;
   Mat6X<T> S_W_;
   std::vector<SpatialInertia<T>> inertia_W_;

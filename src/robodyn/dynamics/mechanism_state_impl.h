@@ -3,6 +3,7 @@
 #pragma once
 
 #include "robodyn/common/error.h"
+#include "robodyn/dynamics/kernels.h"
 #include "robodyn/dynamics/mechanism_state.h"
 #include "robodyn/model/joint_kinematics.h"
 
@@ -25,7 +26,20 @@ MechanismState<T>::MechanismState(const Mechanism& mechanism) : mechanism_(&mech
     axis_[j] = m.joint(j).axis.template cast<T>();
     S_child_[j] = m.joint(j).S.template cast<T>();
   }
+  axis_k_.assign(m.num_joints(), -1);
+  axis_sign_.assign(m.num_joints(), 1.0);
+  pj_pure_translation_.assign(m.num_joints(), 0);
+  for (int j = 0; j < m.num_joints(); ++j) {
+    const Vec3<double>& a = m.joint(j).axis;
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(std::abs(a[k]) - 1.0) < 1e-15) {
+        axis_k_[j] = static_cast<signed char>(k);
+        axis_sign_[j] = a[k] > 0 ? 1.0 : -1.0;
+      }
+    pj_pure_translation_[j] = (m.joint(j).X_PJ.R - Mat3<double>::Identity()).norm() == 0.0;
+  }
   gravity_ = m.gravity().template cast<T>();
+  X_PB_.resize(nb);
   X_WB_.resize(nb);
   S_W_.setZero(6, m.nv());
   inertia_W_.resize(nb);
@@ -77,35 +91,65 @@ void MechanismState<T>::normalize_q() {
 }
 
 template <typename T>
-void MechanismState<T>::update_positions() {
-  if (positions_ok_) return;
+void MechanismState<T>::update_joint_transforms() {
+  if (joints_ok_) return;
   const Mechanism& m = *mechanism_;
   const auto& joints = m.joints();
-  // 1. Parent-to-child transforms, one loop per joint type (no per-joint dispatch), stored
-  //    in X_WB_ and composed in place in step 2.
+  // Parent-to-child transforms, one loop per joint type (no per-joint dispatch).
   for (JointId j : m.joints_of_type(JointType::revolute)) {
-    const Mat3<T> R_J = axis_angle_to_rotation<T>(axis_[j], q_[joints[j].q_index]);
-    X_WB_[j + 1] = Transform<T>(X_PJ_[j].R * R_J, X_PJ_[j].p);
+    Transform<T>& X = X_PB_[j + 1];
+    X.p = X_PJ_[j].p;
+    const T angle = q_[joints[j].q_index];
+    const int k = axis_k_[j];
+    if (k >= 0) {
+      using std::cos;
+      using std::sin;
+      const T c = cos(angle), s = sin(angle) * T(axis_sign_[j]);
+      if (pj_pure_translation_[j]) {
+        X.R.setIdentity();
+        const int i = (k + 1) % 3, l = (k + 2) % 3;
+        X.R(i, i) = c;
+        X.R(l, i) = s;
+        X.R(i, l) = -s;
+        X.R(l, l) = c;
+      } else {
+        kernels::mul_axis_rotation(X_PJ_[j].R, k, c, s, X.R);
+      }
+    } else {
+      kernels::mul33(X_PJ_[j].R, axis_angle_to_rotation<T>(axis_[j], angle), X.R);
+    }
   }
   for (JointId j : m.joints_of_type(JointType::prismatic)) {
-    X_WB_[j + 1] = Transform<T>(X_PJ_[j].R, X_PJ_[j].p + X_PJ_[j].R * (axis_[j] * q_[joints[j].q_index]));
+    X_PB_[j + 1] = Transform<T>(X_PJ_[j].R, X_PJ_[j].p + X_PJ_[j].R * (axis_[j] * q_[joints[j].q_index]));
   }
-  for (JointId j : m.joints_of_type(JointType::fixed)) X_WB_[j + 1] = X_PJ_[j];
+  for (JointId j : m.joints_of_type(JointType::fixed)) X_PB_[j + 1] = X_PJ_[j];
   for (JointType type : {JointType::floating, JointType::planar, JointType::spherical})
     for (JointId j : m.joints_of_type(type))
-      X_WB_[j + 1] = X_PJ_[j] * joint_transform<T>(joints[j], q_.data() + joints[j].q_index);
+      X_PB_[j + 1] = X_PJ_[j] * joint_transform<T>(joints[j], q_.data() + joints[j].q_index);
+  joints_ok_ = true;
+  positions_ok_ = false;
+}
+
+template <typename T>
+void MechanismState<T>::update_positions() {
+  if (positions_ok_) return;
+  update_joint_transforms();
+  const Mechanism& m = *mechanism_;
+  const auto& joints = m.joints();
   // 2. World poses in topological order.
   X_WB_[0] = Transform<T>();
   for (int b = 1; b < m.num_bodies(); ++b) {
     const Transform<T>& X_WP = X_WB_[m.parent_body(b)];
+    const Transform<T>& X_PB = X_PB_[b];
     Transform<T>& X = X_WB_[b];
-    X.p = X_WP.R * X.p + X_WP.p;
-    X.R = X_WP.R * X.R;
+    X.p = kernels::mul3(X_WP.R, X_PB.p) + X_WP.p;
+    kernels::mul33(X_WP.R, X_PB.R, X.R);
   }
   // 3. Motion subspaces in world.
   for (JointId j : m.joints_of_type(JointType::revolute)) {
     const Transform<T>& X = X_WB_[j + 1];
-    const Vec3<T> w = X.R * axis_[j];
+    const int k = axis_k_[j];
+    const Vec3<T> w = k >= 0 ? Vec3<T>(X.R.col(k) * T(axis_sign_[j])) : kernels::mul3(X.R, axis_[j]);
     auto col = S_W_.col(joints[j].v_index);
     col.template head<3>() = w;
     col.template tail<3>() = X.p.cross(w);
@@ -126,7 +170,8 @@ void MechanismState<T>::update_positions() {
       }
     }
   // 4. Inertias in world.
-  for (int b = 1; b < m.num_bodies(); ++b) inertia_W_[b] = transform(inertia_B_[b], X_WB_[b]);
+  for (int b = 1; b < m.num_bodies(); ++b)
+    kernels::inertia_to_world(inertia_B_[b], X_WB_[b].R, X_WB_[b].p, inertia_W_[b]);
   positions_ok_ = true;
   velocities_ok_ = false;
   composite_ok_ = false;

@@ -31,6 +31,7 @@ class Mechanism {
   const Body& body(BodyId id) const { return bodies_.at(id); }
   const Joint& joint(JointId id) const { return joints_.at(id); }
   BodyId parent_body(BodyId id) const { return parent_[id]; }
+  const std::vector<BodyId>& parent_bodies() const { return parent_; }  ///< −1 for the world
   /// Body frames first (frame id == body id), then extra frames.
   const std::vector<Frame>& frames() const { return frames_; }
   const Frame& frame(FrameId id) const { return frames_.at(id); }
@@ -53,6 +54,12 @@ class Mechanism {
   /// sparsity pattern of the mass matrix (Featherstone 2005).
   const std::vector<int>& dof_parent() const { return dof_parent_; }
   const std::vector<BodyId>& dof_body() const { return dof_body_; }
+  /// Per body (index = BodyId, entry 0 unused): first velocity / position coordinate and
+  /// the number of velocity coordinates of the body's tree joint — flat arrays for the
+  /// inner loops of the algorithms.
+  const std::vector<int>& body_v_index() const { return body_v_index_; }
+  const std::vector<int>& body_q_index() const { return body_q_index_; }
+  const std::vector<int>& body_nv() const { return body_nv_; }
   /// Tree joints grouped by type, so algorithms loop without per-joint dispatch.
   const std::vector<JointId>& joints_of_type(JointType type) const {
     return by_type_[static_cast<int>(type)];
@@ -79,6 +86,7 @@ class Mechanism {
   std::vector<std::string> q_names_, v_names_;
   std::vector<int> dof_parent_;
   std::vector<BodyId> dof_body_;
+  std::vector<int> body_v_index_, body_q_index_, body_nv_;
   std::vector<JointId> by_type_[6];
   std::vector<std::string> warnings_;
 };

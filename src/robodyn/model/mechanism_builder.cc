@@ -241,7 +241,13 @@ Mechanism MechanismBuilder::build(const BuildOptions& options) const {
     m.bodies_[j.child].joint = static_cast<JointId>(m.joints_.size());
     m.joints_.push_back(j);
   }
+  m.body_v_index_.assign(m.bodies_.size(), 0);
+  m.body_q_index_.assign(m.bodies_.size(), 0);
+  m.body_nv_.assign(m.bodies_.size(), 0);
   for (const Joint& j : m.joints_) {
+    m.body_v_index_[j.child] = j.v_index;
+    m.body_q_index_[j.child] = j.q_index;
+    m.body_nv_[j.child] = j.nv;
     coordinate_names(j, m.q_names_, m.v_names_);
     m.by_type_[static_cast<int>(j.type)].push_back(j.child - 1);
     const int parent_joint = m.bodies_[j.parent].joint;

@@ -1,0 +1,134 @@
+// robodyn's rows of the paper's Table I on floating-base Atlas with merged fixed joints:
+// each iteration takes a new state from the pool (atlas_states.h, the same draws as the
+// MuJoCo rows) and sets q and v, which invalidates every cache, so the timed work is the
+// whole computation from q (and v) to the result, kinematics included.
+#include <benchmark/benchmark.h>
+
+#include "atlas_states.h"
+#include "robodyn/dynamics/dynamics.h"
+#include "robodyn/model/urdf_mechanism.h"
+
+namespace robodyn::bench {
+namespace {
+
+struct RobodynAtlas {
+  Mechanism mechanism = mechanism_from_urdf(atlas_urdf(), {.floating = true});
+  MechanismState<double> state{mechanism};
+  DynamicsResult<double> result{mechanism};
+  std::vector<DynamicsSample> samples = random_floating_samples(mechanism.nv() - 6);
+  const DynamicsSample& next(std::size_t& k) {
+    const DynamicsSample& s = samples[k++ % samples.size()];
+    state.mutable_q() = s.q;
+    state.mutable_v() = s.v;
+    return s;
+  }
+};
+
+RobodynAtlas& atlas() {
+  static RobodynAtlas instance;
+  return instance;
+}
+
+void BM_robodyn_mass_matrix(benchmark::State& bm) {
+  auto& a = atlas();
+  std::size_t k = 0;
+  for (auto _ : bm) {
+    a.next(k);
+    mass_matrix(a.state, a.result.mass_matrix);
+    benchmark::DoNotOptimize(a.result.mass_matrix.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_robodyn_mass_matrix);
+
+void BM_robodyn_dynamics_bias(benchmark::State& bm) {
+  auto& a = atlas();
+  std::size_t k = 0;
+  for (auto _ : bm) {
+    a.next(k);
+    dynamics_bias(a.state, a.result, a.result.bias);
+    benchmark::DoNotOptimize(a.result.bias.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_robodyn_dynamics_bias);
+
+void BM_robodyn_inverse_dynamics(benchmark::State& bm) {
+  auto& a = atlas();
+  std::size_t k = 0;
+  for (auto _ : bm) {
+    const DynamicsSample& s = a.next(k);
+    inverse_dynamics(a.state, a.result, s.vdot, a.result.tau);
+    benchmark::DoNotOptimize(a.result.tau.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_robodyn_inverse_dynamics);
+
+void BM_robodyn_mass_matrix_and_bias(benchmark::State& bm) {
+  auto& a = atlas();
+  std::size_t k = 0;
+  for (auto _ : bm) {
+    a.next(k);
+    mass_matrix_and_bias(a.state, a.result);
+    benchmark::DoNotOptimize(a.result.mass_matrix.data());
+    benchmark::DoNotOptimize(a.result.bias.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_robodyn_mass_matrix_and_bias);
+
+void BM_robodyn_forward_dynamics_cholesky(benchmark::State& bm) {
+  auto& a = atlas();
+  std::size_t k = 0;
+  for (auto _ : bm) {
+    const DynamicsSample& s = a.next(k);
+    forward_dynamics_cholesky(a.state, a.result, s.tau);
+    benchmark::DoNotOptimize(a.result.vdot.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_robodyn_forward_dynamics_cholesky);
+
+void BM_robodyn_forward_dynamics_aba(benchmark::State& bm) {
+  auto& a = atlas();
+  std::size_t k = 0;
+  for (auto _ : bm) {
+    const DynamicsSample& s = a.next(k);
+    forward_dynamics_aba(a.state, a.result, s.tau);
+    benchmark::DoNotOptimize(a.result.vdot.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_robodyn_forward_dynamics_aba);
+
+void BM_robodyn_momentum_matrix(benchmark::State& bm) {
+  // The centroidal momentum matrix, centre of mass included (as the paper's row).
+  auto& a = atlas();
+  Mat6X<double> A(6, a.mechanism.nv());
+  std::size_t k = 0;
+  for (auto _ : bm) {
+    a.next(k);
+    centroidal_momentum_matrix(a.state, A);
+    benchmark::DoNotOptimize(A.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_robodyn_momentum_matrix);
+
+void BM_robodyn_foot_jacobian(benchmark::State& bm) {
+  auto& a = atlas();
+  const BodyId foot = a.mechanism.find_body("l_foot");
+  Mat6X<double> J(6, a.mechanism.nv());
+  std::size_t k = 0;
+  for (auto _ : bm) {
+    a.next(k);
+    geometric_jacobian(a.state, foot, 0, J);
+    benchmark::DoNotOptimize(J.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_robodyn_foot_jacobian);
+
+}  // namespace
+}  // namespace robodyn::bench
