@@ -25,6 +25,7 @@ struct CompiledAffine {
   std::vector<Range> support;   // union of the terms' columns, sorted and disjoint
   int support_size = 0;
   bool constant_coefficients = true;
+  bool disjoint = true;  // no two terms share a column: blocks can be assigned, not summed
 };
 
 CompiledAffine compile_affine(const AffineExpr& e) {
@@ -49,6 +50,9 @@ CompiledAffine compile_affine(const AffineExpr& e) {
       a.support_size += end - begin;
     }
   }
+  int term_columns = 0;
+  for (const auto& t : a.terms) term_columns += t.variable.size();
+  a.disjoint = term_columns == a.support_size;
   for (const auto& t : a.terms) {
     for (const Range& r : a.support) {
       if (t.variable.start() >= r.start && t.variable.start() < r.start + r.size) {
@@ -62,20 +66,33 @@ CompiledAffine compile_affine(const AffineExpr& e) {
 
 // Writes the coefficients of `a` into rows [row0, row0 + a.rows) of `target`; `global`
 // selects the columns of x (true) or the compact support columns (false).
+// With disjoint terms the blocks are assigned (an identity term's off-diagonal zeros were
+// written by the first call and never change); otherwise they are zeroed and summed.
 template <typename Matrix>
 void write_affine(const CompiledAffine& a, Matrix& target, int row0, bool global,
-                  std::uint64_t epoch) {
-  for (const Range& r : a.support) {
-    target.block(row0, global ? r.start : r.local, a.rows, r.size).setZero();
+                  std::uint64_t epoch, bool first_write) {
+  const bool sum = !a.disjoint;
+  if (sum || first_write) {
+    for (const Range& r : a.support) {
+      target.block(row0, global ? r.start : r.local, a.rows, r.size).setZero();
+    }
   }
   for (std::size_t k = 0; k < a.terms.size(); ++k) {
     const AffineExpr::Term& t = a.terms[k];
     const int col = global ? t.variable.start() : a.term_local[k];
     if (const auto* scale = t.coefficient.node()->identity_scale()) {
       const double s = (*scale)->value(epoch)(0, 0);
-      for (int i = 0; i < a.rows; ++i) target(row0 + i, col + i) += s;
-    } else {
+      for (int i = 0; i < a.rows; ++i) {
+        if (sum) {
+          target(row0 + i, col + i) += s;
+        } else {
+          target(row0 + i, col + i) = s;
+        }
+      }
+    } else if (sum) {
       target.block(row0, col, a.rows, t.variable.size()) += t.coefficient.node()->value(epoch);
+    } else {
+      target.block(row0, col, a.rows, t.variable.size()) = t.coefficient.node()->value(epoch);
     }
   }
 }
@@ -297,11 +314,11 @@ void Problem::write_constraint(CompiledConstraint& c, std::uint64_t epoch) {
   using Target = CompiledConstraint::Target;
   switch (c.target) {
     case Target::kEquality:
-      if (!c.written || !c.expr.constant_coefficients) write_affine(c.expr, qp_.eq_matrix, c.row0, true, epoch);
+      if (!c.written || !c.expr.constant_coefficients) write_affine(c.expr, qp_.eq_matrix, c.row0, true, epoch, !c.written);
       for (int i = 0; i < rows; ++i) qp_.eq_rhs[c.row0 + i] = entry(c.lower, i, epoch) - offset(c.expr, i, epoch);
       break;
     case Target::kInequality:
-      if (!c.written || !c.expr.constant_coefficients) write_affine(c.expr, qp_.ineq_matrix, c.row0, true, epoch);
+      if (!c.written || !c.expr.constant_coefficients) write_affine(c.expr, qp_.ineq_matrix, c.row0, true, epoch, !c.written);
       for (int i = 0; i < rows; ++i) {
         const double shift = offset(c.expr, i, epoch);
         qp_.ineq_lower[c.row0 + i] = c.has_lower() ? entry(c.lower, i, epoch) - shift : -kInf;
@@ -335,8 +352,12 @@ void Problem::accumulate(CompiledObjectiveTerm& t, Eigen::MatrixXd& hessian,
         hessian.diagonal().segment(start, size).array() += 2.0 * w * alpha * alpha;
         linear.segment(start, size) += (2.0 * w * alpha) * t.offset;
       } else {  // H += 2w CᵀC, g += 2w Cᵀc
-        write_affine(e, t.coefficients, 0, false, epoch);
-        t.gram.noalias() = t.coefficients.transpose() * t.coefficients;
+        write_affine(e, t.coefficients, 0, false, epoch, true);
+        if (e.rows <= 8) {  // few rows: a coefficient-wise product beats GEMM's packing
+          t.gram.noalias() = t.coefficients.transpose().lazyProduct(t.coefficients);
+        } else {
+          t.gram.noalias() = t.coefficients.transpose() * t.coefficients;
+        }
         add_block(hessian, e.support, 2.0 * w, t.gram);
         t.work.noalias() = t.coefficients.transpose() * t.offset;
         add_segment(linear, e.support, 2.0 * w, t.work);
@@ -346,7 +367,7 @@ void Problem::accumulate(CompiledObjectiveTerm& t, Eigen::MatrixXd& hessian,
     case QuadraticExpr::Kind::kQuadraticForm: {  // H += 2w CᵀQ̄C, g += 2w CᵀQ̄c
       const Eigen::MatrixXd& q = t.form->value(epoch);
       t.symmetric = 0.5 * (q + q.transpose());
-      write_affine(e, t.coefficients, 0, false, epoch);
+      write_affine(e, t.coefficients, 0, false, epoch, true);
       t.form_times.noalias() = t.symmetric * t.coefficients;
       t.gram.noalias() = t.coefficients.transpose() * t.form_times;
       add_block(hessian, e.support, 2.0 * w, t.gram);
@@ -356,7 +377,7 @@ void Problem::accumulate(CompiledObjectiveTerm& t, Eigen::MatrixXd& hessian,
       break;
     }
     case QuadraticExpr::Kind::kLinear:  // g += w aᵀ
-      write_affine(e, t.coefficients, 0, false, epoch);
+      write_affine(e, t.coefficients, 0, false, epoch, true);
       t.work = t.coefficients.row(0).transpose();
       add_segment(linear, e.support, w, t.work);
       constant += w * t.offset[0];
