@@ -250,6 +250,33 @@ TEST(AtlasPeer, FloatingVelocityIsThePelvisBodyTwist) {
   }
 }
 
+TEST(AtlasPeer, ConversionsAreConsistentAndInvertible) {
+  // Entries are O(1) and each conversion is a rotation and a cross product (a handful of
+  // roundings of 1e-16), so 1e-14 is a safe bound; a swapped block would be O(1) off.
+  MujocoPeer peer(kAtlas, true);
+  Sampler s;
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::VectorXd q = s.q(peer), v = s.v(peer), w = s.v(peer);
+    const Eigen::MatrixXd T = peer.velocity_map(q);
+    // T is orthogonal (a permutation with a rotation block): T^T T = I to rounding.
+    EXPECT_LT((T.transpose() * T - Eigen::MatrixXd::Identity(36, 36)).norm(), 1e-14);
+    Eigen::VectorXd qvel(36), qacc(36), qfrc(36);
+    peer.to_mujoco_qvel(q, v, qvel.data());
+    EXPECT_LT((qvel - T * v).norm(), 1e-14);
+    peer.to_mujoco_qacc(q, v, w, qacc.data());
+    EXPECT_LT((peer.from_mujoco_qacc(q, v, qacc.data()) - w).norm(), 1e-14);
+    peer.to_mujoco_force(q, w, qfrc.data());
+    EXPECT_LT((qfrc - T * w).norm(), 1e-14);
+    EXPECT_LT((peer.from_mujoco_force(q, qfrc.data()) - w).norm(), 1e-14);
+    // Power is the same in both coordinate systems: tau . v = tau_mujoco . qvel.
+    EXPECT_NEAR(w.dot(v), qfrc.dot(qvel), 1e-13);
+    Eigen::VectorXd qpos(37);
+    peer.to_mujoco_qpos(q, qpos.data());
+    EXPECT_EQ(qpos.segment<3>(0), q.segment<3>(4));
+    EXPECT_EQ(qpos.segment<4>(3), q.head<4>());
+  }
+}
+
 TEST(AtlasPeer, FreeFallHasNoAngularAccelerationAndGravityInTheBodyFrame) {
   MujocoPeer peer(kAtlas, true);
   Sampler s;
