@@ -42,7 +42,7 @@ TEST(AtlasModel, FixedBaseHas30Coordinates) {
   EXPECT_EQ(atlas.nq(), 30);
   EXPECT_EQ(atlas.nv(), 30);
   const Mechanism unmerged = mechanism_from_urdf(kModels + "/atlas/atlas.urdf",
-                                                 {.floating = false, .merge_fixed_joints = false, .strict_inertia = false});
+                                                 {.floating = false, .merge_fixed_joints = false});
   EXPECT_EQ(unmerged.num_bodies(), 71);  // 70 links + the world
   EXPECT_EQ(unmerged.nv(), 30);
 }

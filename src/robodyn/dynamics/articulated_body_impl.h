@@ -51,10 +51,14 @@ void forward_dynamics_aba(MechanismState<T>& state, DynamicsResult<T>& result,
       Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> Dinv =
           D.llt().solve(Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>::Identity(nv, nv));
       result.D_inv.block(0, 6 * (b - 1), nv, nv) = Dinv;
-      u.segment(v0, nv) = tau.segment(v0, nv) - S.middleCols(v0, nv).transpose() * p;
+      // Fixed-capacity temporaries: a product with a Dynamic-size intermediate would allocate.
+      const Eigen::Matrix<T, Eigen::Dynamic, 1, 0, 6, 1> Stp = S.middleCols(v0, nv).transpose() * p;
+      u.segment(v0, nv) = tau.segment(v0, nv) - Stp;
       if (parent != 0) {
-        Ia.noalias() -= U.middleCols(v0, nv) * Dinv * U.middleCols(v0, nv).transpose();
-        pa += Ia * state.joint_bias_W(b).vector() + U.middleCols(v0, nv) * (Dinv * u.segment(v0, nv));
+        const Eigen::Matrix<T, 6, Eigen::Dynamic, 0, 6, 6> UD = U.middleCols(v0, nv) * Dinv;
+        Ia.noalias() -= UD * U.middleCols(v0, nv).transpose();
+        const Eigen::Matrix<T, Eigen::Dynamic, 1, 0, 6, 1> uj = u.segment(v0, nv);
+        pa += Ia * state.joint_bias_W(b).vector() + UD * uj;
       }
     } else if (parent != 0) {
       pa += Ia * state.joint_bias_W(b).vector();  // fixed joint: the body moves with its parent

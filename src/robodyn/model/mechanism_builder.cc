@@ -290,9 +290,18 @@ Mechanism MechanismBuilder::build(const BuildOptions& options) const {
     m.loop_joints_.push_back(l);
   }
 
-  // --- physical validity of every moving body (after merging, DESIGN §3).
+  // --- physical validity of every moving body (after merging, DESIGN §3): a body on a
+  // fixed joint moves with its parent, so its inertia is lumped into the nearest body with
+  // a moving joint before checking (this matters only when fixed joints are kept).
+  std::vector<SpatialInertia<double>> lumped(m.bodies_.size());
+  for (size_t b = 0; b < m.bodies_.size(); ++b) lumped[b] = m.bodies_[b].inertia;
+  for (size_t b = m.bodies_.size() - 1; b > 0; --b) {
+    const Joint& j = m.joints_[m.bodies_[b].joint];
+    if (j.type == JointType::fixed) lumped[j.parent] += transform(lumped[b], j.X_PJ);
+  }
   for (size_t b = 1; b < m.bodies_.size(); ++b) {
-    const std::string problem = inertia_problem(m.bodies_[b].inertia);
+    if (m.joints_[m.bodies_[b].joint].type == JointType::fixed) continue;
+    const std::string problem = inertia_problem(lumped[b]);
     if (problem.empty()) continue;
     const std::string msg = "body '" + m.bodies_[b].name + "' (moved by joint '" +
                             m.joints_[m.bodies_[b].joint].name + "'): " + problem +

@@ -1,0 +1,122 @@
+// `robodyn dynamics <urdf> --state state.json`: every dynamics quantity at one state, with
+// coordinate names. state.json: {"q": [...], "v": [...], "vdot": [...], "tau": [...]} in
+// robodyn's conventions (missing v, vdot, tau are zeros; missing q is the zero configuration).
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "apps/robodyn/command_registry.h"
+#include "robodyn/common/error.h"
+#include "robodyn/dynamics/dynamics.h"
+#include "robodyn/model/joint_kinematics.h"
+#include "robodyn/model/urdf_mechanism.h"
+
+namespace {
+
+using namespace robodyn;
+using json = nlohmann::json;
+
+struct DynamicsOptions {
+  std::string urdf, state_file;
+  bool floating = false, json = false;
+};
+
+VecX<double> read_vector(const json& doc, const char* key, int expected, const std::string& file,
+                         const VecX<double>& fallback) {
+  if (!doc.contains(key)) return fallback;
+  const json& a = doc.at(key);
+  if (!a.is_array()) throw Error(file + ": \"" + key + "\" must be an array of numbers");
+  if (static_cast<int>(a.size()) != expected)
+    throw Error(file + ": \"" + key + "\" has " + std::to_string(a.size()) + " entries; expected " +
+                std::to_string(expected));
+  VecX<double> x(expected);
+  for (int i = 0; i < expected; ++i) {
+    if (!a[i].is_number())
+      throw Error(file + ": \"" + key + "\"[" + std::to_string(i) + "] is not a number (NaN and infinity are not JSON numbers)");
+    x[i] = a[i].get<double>();
+    if (!std::isfinite(x[i])) throw Error(file + ": \"" + key + "\"[" + std::to_string(i) + "] is not finite");
+  }
+  return x;
+}
+
+json matrix_json(const MatX<double>& M) {
+  json rows = json::array();
+  for (int i = 0; i < M.rows(); ++i) {
+    json row = json::array();
+    for (int j = 0; j < M.cols(); ++j) row.push_back(M(i, j));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+json vector_json(const VecX<double>& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+void run_dynamics(const DynamicsOptions& o) {
+  const Mechanism m = mechanism_from_urdf(o.urdf, {.floating = o.floating});
+  std::ifstream in(o.state_file);
+  if (!in) throw Error(o.state_file + ": cannot open the state file");
+  json doc;
+  try {
+    doc = json::parse(in);
+  } catch (const json::exception& e) {
+    throw Error(o.state_file + ": not valid JSON: " + e.what());
+  }
+  if (!doc.is_object()) throw Error(o.state_file + ": expected a JSON object with q, v, vdot, tau");
+  MechanismState<double> state(m);
+  const VecX<double> zero_v = VecX<double>::Zero(m.nv());
+  const VecX<double> q = read_vector(doc, "q", m.nq(), o.state_file, state.q());
+  for (const Joint& j : m.joints())
+    if (!is_configuration_normalized(j, q.data() + j.q_index, 1e-9))
+      throw Error(o.state_file + ": the quaternion of joint '" + j.name + "' (q[" +
+                  std::to_string(j.q_index) + "..]) is not normalized; expected a unit quaternion");
+  state.set_q(q);
+  state.set_v(read_vector(doc, "v", m.nv(), o.state_file, zero_v));
+  const VecX<double> vdot = read_vector(doc, "vdot", m.nv(), o.state_file, zero_v);
+  const VecX<double> tau = read_vector(doc, "tau", m.nv(), o.state_file, zero_v);
+  DynamicsResult<double> result(m);
+  mass_matrix_and_bias(state, result);
+  VecX<double> id(m.nv());
+  inverse_dynamics(state, result, vdot, id);
+  forward_dynamics_aba(state, result, tau);
+  Mat6X<double> A_G;
+  centroidal_momentum_matrix(state, A_G);
+  const Vec3<double> com = center_of_mass(state);
+  json out = {{"q_names", m.q_names()},
+              {"v_names", m.v_names()},
+              {"mass_matrix", matrix_json(result.mass_matrix)},
+              {"dynamics_bias", vector_json(result.bias)},
+              {"inverse_dynamics", vector_json(id)},
+              {"forward_dynamics", vector_json(result.vdot)},
+              {"kinetic_energy", kinetic_energy(state)},
+              {"potential_energy", gravitational_potential_energy(state)},
+              {"center_of_mass", {com.x(), com.y(), com.z()}},
+              {"centroidal_momentum_matrix", matrix_json(A_G)}};
+  if (o.json) {
+    std::cout << out.dump(2) << "\n";
+    return;
+  }
+  std::cout << std::setprecision(6);
+  std::cout << "kinetic energy " << kinetic_energy(state) << " J, potential energy "
+            << gravitational_potential_energy(state) << " J, centre of mass (" << com.transpose() << ") m\n";
+  std::cout << std::left << std::setw(24) << "coordinate" << std::setw(16) << "bias c" << std::setw(16)
+            << "tau(vdot)" << std::setw(16) << "vdot(tau)" << "M diagonal\n";
+  for (int i = 0; i < m.nv(); ++i)
+    std::cout << std::setw(24) << m.v_names()[i] << std::setw(16) << result.bias[i] << std::setw(16)
+              << id[i] << std::setw(16) << result.vdot[i] << result.mass_matrix(i, i) << "\n";
+  std::cout << "(--json prints the full mass matrix and centroidal momentum matrix)\n";
+}
+
+void setup_dynamics(CLI::App& app) {
+  static DynamicsOptions o;
+  auto* cmd = app.add_subcommand("dynamics", "Evaluate the dynamics of a URDF model at a state");
+  cmd->add_option("urdf", o.urdf, "URDF file")->required();
+  cmd->add_option("--state", o.state_file, "JSON file with q, v, vdot, tau")->required();
+  cmd->add_flag("--floating", o.floating, "Attach the root link by a floating joint");
+  cmd->add_flag("--json", o.json, "Print one JSON document");
+  cmd->callback([] { run_dynamics(o); });
+}
+
+const robodyn::cli::RegisterCommand reg{"dynamics", &setup_dynamics};
+
+}  // namespace

@@ -1,0 +1,119 @@
+// `robodyn info <urdf>`: a model summary (bodies, joints, coordinates, mass, centre of mass)
+// and a few dynamics timings on random states.
+#include <algorithm>
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "apps/robodyn/command_registry.h"
+#include "robodyn/dynamics/dynamics.h"
+#include "robodyn/model/urdf_mechanism.h"
+
+namespace {
+
+using namespace robodyn;
+using json = nlohmann::json;
+
+struct InfoOptions {
+  std::string urdf;
+  bool floating = false;
+  bool keep_fixed = false;
+  bool json = false;
+  int timing_samples = 2000;
+};
+
+// Median over batches of the time per call [µs]; each call starts from a new random state.
+template <typename F>
+double median_us(MechanismState<double>& state, int samples, F&& f) {
+  std::mt19937 rng(1);
+  std::vector<VecX<double>> qs, vs;
+  for (int i = 0; i < 64; ++i) {
+    set_random_state(state, rng);
+    qs.push_back(state.q());
+    vs.push_back(state.v());
+  }
+  std::vector<double> batch;
+  const int per_batch = 64;
+  for (int b = 0; b < std::max(1, samples / per_batch); ++b) {
+    double total = 0;
+    for (int i = 0; i < per_batch; ++i) {
+      state.mutable_q() = qs[i];
+      state.mutable_v() = vs[i];
+      const auto t0 = std::chrono::steady_clock::now();
+      f();
+      total += std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    }
+    batch.push_back(total / per_batch);
+  }
+  std::nth_element(batch.begin(), batch.begin() + batch.size() / 2, batch.end());
+  return batch[batch.size() / 2];
+}
+
+void run_info(const InfoOptions& o) {
+  UrdfMechanismOptions options;
+  options.floating = o.floating;
+  options.merge_fixed_joints = !o.keep_fixed;
+  const Mechanism m = mechanism_from_urdf(o.urdf, options);
+  MechanismState<double> state(m);
+  const Vec3<double> com = center_of_mass(state);
+  DynamicsResult<double> result(m);
+  VecX<double> tau = VecX<double>::Zero(m.nv()), out(m.nv());
+  json timings = {
+      {"mass_matrix_us", median_us(state, o.timing_samples, [&] { mass_matrix(state, result.mass_matrix); })},
+      {"dynamics_bias_us", median_us(state, o.timing_samples, [&] { dynamics_bias(state, result, out); })},
+      {"inverse_dynamics_us", median_us(state, o.timing_samples, [&] { inverse_dynamics(state, result, tau, out); })},
+      {"forward_dynamics_aba_us", median_us(state, o.timing_samples, [&] { forward_dynamics_aba(state, result, tau); })},
+  };
+  json bodies = json::array(), joints = json::array();
+  for (const Body& b : m.bodies())
+    bodies.push_back({{"name", b.name}, {"mass", b.inertia.mass},
+                      {"joint", b.joint >= 0 ? json(m.joint(b.joint).name) : json(nullptr)}});
+  for (const Joint& j : m.joints())
+    joints.push_back({{"name", j.name}, {"type", joint_type_name(j.type)},
+                      {"parent", m.body(j.parent).name}, {"child", m.body(j.child).name},
+                      {"nq", j.nq}, {"nv", j.nv}});
+  json doc = {{"name", m.name()}, {"urdf", o.urdf}, {"floating", o.floating},
+              {"num_bodies", m.num_bodies()}, {"num_joints", m.num_joints()},
+              {"nq", m.nq()}, {"nv", m.nv()}, {"total_mass", m.total_mass()},
+              {"center_of_mass", {com.x(), com.y(), com.z()}},
+              {"q_names", m.q_names()}, {"v_names", m.v_names()},
+              {"bodies", bodies}, {"joints", joints}, {"timings", timings},
+              {"warnings", m.warnings()}};
+  if (o.json) {
+    std::cout << doc.dump(2) << "\n";
+    return;
+  }
+  std::cout << std::fixed << std::setprecision(4);
+  std::cout << m.name() << " (" << o.urdf << ")" << (o.floating ? ", floating base" : "") << "\n"
+            << "  bodies " << m.num_bodies() << " (world included), joints " << m.num_joints()
+            << ", nq " << m.nq() << ", nv " << m.nv() << "\n"
+            << "  total mass " << m.total_mass() << " kg, centre of mass at zero configuration ("
+            << com.x() << ", " << com.y() << ", " << com.z() << ") m\n  joints:\n";
+  for (const Joint& j : m.joints())
+    std::cout << "    " << std::left << std::setw(28) << j.name << std::setw(10) << joint_type_name(j.type)
+              << m.body(j.parent).name << " -> " << m.body(j.child).name << "\n";
+  std::cout << "  q: ";
+  for (const auto& n : m.q_names()) std::cout << n << " ";
+  std::cout << "\n  v: ";
+  for (const auto& n : m.v_names()) std::cout << n << " ";
+  std::cout << "\n  timings (median per call, new random state each call):\n";
+  for (auto& [k, v] : timings.items()) std::cout << "    " << std::setw(26) << k << v.get<double>() << "\n";
+  for (const auto& w : m.warnings()) std::cerr << "warning: " << w << "\n";
+}
+
+void setup_info(CLI::App& app) {
+  static InfoOptions o;
+  auto* cmd = app.add_subcommand("info", "Summarize a URDF model: bodies, joints, coordinates, mass, timings");
+  cmd->add_option("urdf", o.urdf, "URDF file")->required()->check(CLI::ExistingFile);
+  cmd->add_flag("--floating", o.floating, "Attach the root link by a floating joint");
+  cmd->add_flag("--keep-fixed-joints", o.keep_fixed, "Do not merge fixed joints");
+  cmd->add_option("--timing-samples", o.timing_samples, "Calls per timing (0: skip)")->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--json", o.json, "Print one JSON document");
+  cmd->callback([] { run_info(o); });
+}
+
+const robodyn::cli::RegisterCommand reg{"info", &setup_info};
+
+}  // namespace

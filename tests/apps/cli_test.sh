@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# robodyn info / dynamics: JSON contents, and one-line errors with a non-zero exit for bad input.
+set -euo pipefail
+robodyn=$1
+models=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+# python3 is not guaranteed on a fresh machine: check JSON with node (installed for the viewer).
+json_get() { node -e "const d=JSON.parse(require('fs').readFileSync(0,'utf8')); console.log(JSON.stringify(eval('d'+process.argv[1])))" "$1"; }
+
+info=$("$robodyn" info "$models/atlas/atlas.urdf" --floating --json --timing-samples 64)
+[[ $(json_get .nq <<<"$info") == 37 ]] || fail "Atlas floating nq"
+[[ $(json_get .nv <<<"$info") == 36 ]] || fail "Atlas floating nv"
+[[ $(json_get '.q_names[0]' <<<"$info") == '"pelvis_to_world_qw"' ]] || fail "first q name"
+[[ $(json_get '.v_names[3]' <<<"$info") == '"pelvis_to_world_vx"' ]] || fail "fourth v name"
+[[ $(json_get '.joints.length' <<<"$info") == 31 ]] || fail "joint count"
+kept=$("$robodyn" info "$models/atlas/atlas.urdf" --keep-fixed-joints --json --timing-samples 0)
+[[ $(json_get .num_bodies <<<"$kept") == 71 ]] || fail "kept fixed joints: 70 links + world"
+
+# dynamics: the Acrobot at q = (0.3, -0.4), v = 0: bias = gravity torques of the closed form.
+echo '{"q": [0.3, -0.4], "v": [0, 0], "vdot": [1, 0], "tau": [0, 0]}' >"$tmp/s.json"
+dyn=$("$robodyn" dynamics "$models/rbd_test_urdf/Acrobot.urdf" --state "$tmp/s.json" --json)
+node -e "
+const d = JSON.parse(require('fs').readFileSync(0, 'utf8'));
+const g = 9.81, q1 = 0.3, q2 = -0.4;
+const g2 = g * 1 * Math.sin(q1 + q2), g1 = g * 0.5 * Math.sin(q1) + g * (Math.sin(q1) + Math.sin(q1 + q2));
+const ok = Math.abs(d.dynamics_bias[0] - g1) < 1e-12 && Math.abs(d.dynamics_bias[1] - g2) < 1e-12;
+const M = d.mass_matrix, id = d.inverse_dynamics;
+const ok2 = Math.abs(id[0] - (M[0][0] + d.dynamics_bias[0])) < 1e-12;
+if (!ok || !ok2 || d.v_names[1] !== 'elbow') { console.error(JSON.stringify(d)); process.exit(1); }
+" <<<"$dyn" || fail "Acrobot dynamics values"
+
+expect_error() {  # expect_error PATTERN command...
+  local pattern=$1; shift
+  local err
+  if err=$("$@" 2>&1 >/dev/null); then fail "expected failure: $*"; fi
+  [[ $(wc -l <<<"$err") == 1 ]] || fail "error is not one line: $err"
+  grep -q -- "$pattern" <<<"$err" || fail "error '$err' does not mention '$pattern'"
+}
+echo '{"q": [0.3], "v": [0, 0]}' >"$tmp/short.json"
+expect_error '"q" has 1 entries; expected 2' "$robodyn" dynamics "$models/rbd_test_urdf/Acrobot.urdf" --state "$tmp/short.json"
+echo '{"q": [1, 0, 0, 0.1, 0, 0, 0.9' "$(printf ', 0%.0s' {1..30})" ']}' >"$tmp/quat.json"
+expect_error 'not normalized' "$robodyn" dynamics "$models/atlas/atlas.urdf" --floating --state "$tmp/quat.json"
+echo '{"q": [NaN, 0]}' >"$tmp/nan.json"
+expect_error 'not valid JSON' "$robodyn" dynamics "$models/rbd_test_urdf/Acrobot.urdf" --state "$tmp/nan.json"
+echo '{"q": [1e999, 0]}' >"$tmp/inf.json"
+expect_error 'not' "$robodyn" dynamics "$models/rbd_test_urdf/Acrobot.urdf" --state "$tmp/inf.json"
+expect_error 'cannot open' "$robodyn" dynamics "$models/rbd_test_urdf/Acrobot.urdf" --state "$tmp/missing.json"
+expect_error 'missing.urdf' "$robodyn" dynamics "$tmp/missing.urdf" --state "$tmp/s.json"
+printf '<robot name="x">\n<link name="a"/>\n<joint name="j" type="wobbly"><parent link="a"/><child link="b"/></joint>\n</robot>\n' >"$tmp/bad.urdf"
+expect_error 'bad.urdf:3' "$robodyn" info "$tmp/bad.urdf"
+echo "cli_test: all checks passed"
