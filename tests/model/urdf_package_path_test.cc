@@ -118,19 +118,28 @@ TEST(UrdfPackagePath, ExactFolderNameBeatsCaseInsensitiveMatch) {
   EXPECT_EQ(resolve_package_uri("package:///m.obj", dirs), std::nullopt);
   EXPECT_EQ(resolve_package_uri("package://../m.obj", dirs), std::nullopt);
   EXPECT_EQ(resolve_package_uri("pkg/m.obj", dirs), std::nullopt);
+  // One resolver remembers which folders serve "pkg" but still falls back per file: a file only
+  // in the case-differing folder is found there after an exact hit for another file.
+  std::ofstream(root / "first" / "Pkg" / "only_here.obj") << "#\n";
+  PackageResolver resolver(dirs);
+  EXPECT_EQ(resolver.resolve("package://pkg/m.obj"), root / "second" / "pkg" / "m.obj");
+  EXPECT_EQ(resolver.resolve("package://pkg/only_here.obj"), root / "first" / "Pkg" / "only_here.obj");
+  EXPECT_EQ(resolver.resolve("package://pkg/m.obj"), root / "second" / "pkg" / "m.obj");
+  EXPECT_EQ(resolver.resolve("package://pkg/none.obj"), std::nullopt);
   fs::remove_all(root);
 }
 
 TEST(UrdfPackagePath, FileUrisRelativePathsAndOtherSchemes) {
   const fs::path body = kData / "robot_dir" / "meshes" / "body.obj";
-  EXPECT_EQ(resolve_urdf_filename("file://" + body.string(), "", {}), body);
-  EXPECT_EQ(resolve_urdf_filename(body.string(), "", {}), body);
-  EXPECT_EQ(resolve_urdf_filename("meshes/body.obj", kData / "robot_dir", {}), body);
-  EXPECT_EQ(resolve_urdf_filename("../robot_dir/./meshes/body.obj", kData / "robot_dir", {}), body);
-  EXPECT_EQ(resolve_urdf_filename("meshes/body.obj", "", {}), std::nullopt);  // no folder to be relative to
-  EXPECT_EQ(resolve_urdf_filename("meshes", kData / "robot_dir", {}), std::nullopt);  // a folder, not a file
-  EXPECT_EQ(resolve_urdf_filename("http://example.com/body.obj", kData, {}), std::nullopt);
-  EXPECT_EQ(resolve_urdf_filename("", kData, {}), std::nullopt);
+  PackageResolver none({});
+  EXPECT_EQ(resolve_urdf_filename("file://" + body.string(), "", none), body);
+  EXPECT_EQ(resolve_urdf_filename(body.string(), "", none), body);
+  EXPECT_EQ(resolve_urdf_filename("meshes/body.obj", kData / "robot_dir", none), body);
+  EXPECT_EQ(resolve_urdf_filename("../robot_dir/./meshes/body.obj", kData / "robot_dir", none), body);
+  EXPECT_EQ(resolve_urdf_filename("meshes/body.obj", "", none), std::nullopt);  // no folder to be relative to
+  EXPECT_EQ(resolve_urdf_filename("meshes", kData / "robot_dir", none), std::nullopt);  // a folder, not a file
+  EXPECT_EQ(resolve_urdf_filename("http://example.com/body.obj", kData, none), std::nullopt);
+  EXPECT_EQ(resolve_urdf_filename("", kData, none), std::nullopt);
 
   // parse_urdf_string resolves relative meshes against options.base_directory.
   const std::string xml = R"(<robot name="r"><link name="a"><visual><geometry>

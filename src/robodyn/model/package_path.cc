@@ -3,6 +3,7 @@
 
 #include <cstdlib>
 #include <system_error>
+#include <utility>
 
 namespace robodyn {
 namespace {
@@ -40,28 +41,6 @@ std::string folder_name(const fs::path& dir) {
   fs::path normal = absolute_normal(dir);
   if (normal.filename().empty()) normal = normal.parent_path();
   return normal.filename().string();
-}
-
-// Candidate files for package `name` served by directory `dir`, tried in order.
-std::optional<fs::path> find_in_dir(const fs::path& dir, const std::string& name,
-                                    const fs::path& rest, bool ignore_case) {
-  if (!ignore_case) {
-    if (existing_dir(dir / name) && existing_file(dir / name / rest)) return dir / name / rest;
-    if (folder_name(dir) == name && existing_file(dir / rest)) return dir / rest;
-    return std::nullopt;
-  }
-  std::error_code ec;
-  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string entry = it->path().filename().string();
-    if (equals_ignoring_ascii_case(entry, name) && existing_dir(it->path()) &&
-        existing_file(it->path() / rest)) {
-      return it->path() / rest;
-    }
-  }
-  if (equals_ignoring_ascii_case(folder_name(dir), name) && existing_file(dir / rest)) {
-    return dir / rest;
-  }
-  return std::nullopt;
 }
 
 constexpr std::string_view kPackageScheme = "package://";
@@ -105,29 +84,64 @@ std::vector<fs::path> urdf_package_search_dirs(const std::vector<fs::path>& extr
   return dirs;
 }
 
-std::optional<fs::path> resolve_package_uri(std::string_view uri,
-                                            const std::vector<fs::path>& search_dirs) {
+PackageResolver::PackageResolver(std::vector<fs::path> search_dirs) : search_dirs_(std::move(search_dirs)) {
+  for (const fs::path& dir : search_dirs_) folder_names_.push_back(folder_name(dir));
+}
+
+std::optional<fs::path> PackageResolver::resolve(std::string_view uri) {
   if (!uri.starts_with(kPackageScheme)) return std::nullopt;
   std::string_view after = uri.substr(kPackageScheme.size());
   const std::size_t slash = after.find('/');
   if (slash == std::string_view::npos || slash == 0) return std::nullopt;
-  const std::string name(after.substr(0, slash));
+  const std::string_view name = after.substr(0, slash);
   if (name == "." || name == "..") return std::nullopt;
   std::string_view rest_text = after.substr(slash + 1);
   while (rest_text.starts_with('/')) rest_text.remove_prefix(1);  // never an absolute REST
   if (rest_text.empty()) return std::nullopt;
   const fs::path rest{std::string(rest_text)};
-  for (bool ignore_case : {false, true}) {
-    for (const fs::path& dir : search_dirs) {
-      if (auto found = find_in_dir(dir, name, rest, ignore_case)) return absolute_normal(*found);
+
+  auto it = roots_.find(name);
+  if (it == roots_.end()) {
+    // Folders serving NAME exactly, in search order: D/NAME, or D itself when named NAME.
+    PackageRoots roots;
+    for (std::size_t i = 0; i < search_dirs_.size(); ++i) {
+      const fs::path& dir = search_dirs_[i];
+      if (existing_dir(dir / name)) roots.exact.push_back(dir / name);
+      if (folder_names_[i] == name) roots.exact.push_back(dir);
     }
+    it = roots_.emplace(std::string(name), std::move(roots)).first;
+  }
+  PackageRoots& roots = it->second;
+  for (const fs::path& root : roots.exact) {
+    if (existing_file(root / rest)) return absolute_normal(root / rest);
+  }
+  if (!roots.ignoring_case) {
+    // The same with folder names matched case-insensitively (models/atlas serves "Atlas").
+    roots.ignoring_case.emplace();
+    for (std::size_t i = 0; i < search_dirs_.size(); ++i) {
+      const fs::path& dir = search_dirs_[i];
+      std::error_code ec;
+      for (fs::directory_iterator entry(dir, ec), end; !ec && entry != end; entry.increment(ec)) {
+        if (equals_ignoring_ascii_case(entry->path().filename().string(), name) && existing_dir(entry->path())) {
+          roots.ignoring_case->push_back(entry->path());
+        }
+      }
+      if (equals_ignoring_ascii_case(folder_names_[i], name)) roots.ignoring_case->push_back(dir);
+    }
+  }
+  for (const fs::path& root : *roots.ignoring_case) {
+    if (existing_file(root / rest)) return absolute_normal(root / rest);
   }
   return std::nullopt;
 }
 
+std::optional<fs::path> resolve_package_uri(std::string_view uri, const std::vector<fs::path>& search_dirs) {
+  return PackageResolver(search_dirs).resolve(uri);
+}
+
 std::optional<fs::path> resolve_urdf_filename(std::string_view filename, const fs::path& base_dir,
-                                              const std::vector<fs::path>& search_dirs) {
-  if (filename.starts_with(kPackageScheme)) return resolve_package_uri(filename, search_dirs);
+                                              PackageResolver& packages) {
+  if (filename.starts_with(kPackageScheme)) return packages.resolve(filename);
   if (filename.starts_with(kFileScheme)) filename.remove_prefix(kFileScheme.size());
   else if (filename.find("://") != std::string_view::npos) return std::nullopt;
   if (filename.empty()) return std::nullopt;

@@ -15,6 +15,8 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -35,18 +37,41 @@ std::vector<std::filesystem::path> urdf_package_search_dirs(
     const std::vector<std::filesystem::path>& environment_dirs,
     const std::filesystem::path& urdf_dir);
 
-/// Resolves "package://NAME/REST" through `search_dirs` (rule above). Returns the absolute,
-/// lexically normal path of an existing regular file, or none. `uri` must start with
-/// "package://"; a URI without a NAME or a REST resolves to none.
+/// Resolves package:// URIs through a fixed list of search directories (rule above). It
+/// remembers, per package NAME, which folders can serve it, so resolving the many meshes of one
+/// package (Atlas has 60) costs one file check each instead of a search of every directory.
+/// Not thread-safe; meant to live as long as the reading of one file.
+class PackageResolver {
+ public:
+  explicit PackageResolver(std::vector<std::filesystem::path> search_dirs);
+
+  /// "package://NAME/REST" → the absolute, lexically normal path of an existing regular file,
+  /// or none. `uri` must start with "package://"; a URI without a NAME or a REST, or with
+  /// NAME "." or "..", resolves to none.
+  std::optional<std::filesystem::path> resolve(std::string_view uri);
+
+  const std::vector<std::filesystem::path>& search_dirs() const { return search_dirs_; }
+
+ private:
+  struct PackageRoots {
+    std::vector<std::filesystem::path> exact;  // folders serving NAME with an exact name match
+    std::optional<std::vector<std::filesystem::path>> ignoring_case;  // computed when needed
+  };
+  std::vector<std::filesystem::path> search_dirs_;
+  std::vector<std::string> folder_names_;  // own folder name of each search directory
+  std::map<std::string, PackageRoots, std::less<>> roots_;
+};
+
+/// Resolves "package://NAME/REST" through `search_dirs`: PackageResolver(search_dirs).resolve(uri).
 std::optional<std::filesystem::path> resolve_package_uri(
     std::string_view uri, const std::vector<std::filesystem::path>& search_dirs);
 
-/// Resolves any URDF file name: package:// through `search_dirs`; file://PATH and plain paths
-/// as paths, a relative one relative to `base_dir` (none if `base_dir` is empty); other
-/// schemes (http://, …) resolve to none. Returns the absolute, lexically normal path of an
-/// existing regular file, or none.
-std::optional<std::filesystem::path> resolve_urdf_filename(
-    std::string_view filename, const std::filesystem::path& base_dir,
-    const std::vector<std::filesystem::path>& search_dirs);
+/// Resolves any URDF file name: package:// through `packages`; file://PATH and plain paths as
+/// paths, a relative one relative to `base_dir` (none if `base_dir` is empty); other schemes
+/// (http://, …) resolve to none. Returns the absolute, lexically normal path of an existing
+/// regular file, or none.
+std::optional<std::filesystem::path> resolve_urdf_filename(std::string_view filename,
+                                                           const std::filesystem::path& base_dir,
+                                                           PackageResolver& packages);
 
 }  // namespace robodyn

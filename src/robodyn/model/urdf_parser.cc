@@ -52,12 +52,12 @@ bool uses_axis(UrdfJointType type) {
 class UrdfReader {
  public:
   UrdfReader(std::string source, const UrdfParseOptions& options, fs::path base_dir)
-      : context_(std::move(source)), base_dir_(std::move(base_dir)) {
-    std::vector<fs::path> extra(options.package_dirs.begin(), options.package_dirs.end());
-    search_dirs_ = urdf_package_search_dirs(
-        extra, options.use_package_path_environment ? package_path_from_environment() : std::vector<fs::path>{},
-        base_dir_);
-  }
+      : context_(std::move(source)),
+        base_dir_(std::move(base_dir)),
+        packages_(urdf_package_search_dirs(
+            std::vector<fs::path>(options.package_dirs.begin(), options.package_dirs.end()),
+            options.use_package_path_environment ? package_path_from_environment() : std::vector<fs::path>{},
+            base_dir_)) {}
 
   UrdfDocument read(std::string_view xml) {
     if (const std::size_t nul = xml.find('\0'); nul != std::string_view::npos) {
@@ -221,7 +221,7 @@ class UrdfReader {
       UrdfMesh mesh;
       mesh.filename = required_attribute(context_, shape, "filename");
       mesh.scale = vector3_or(context_, shape, "scale", Eigen::Vector3d::Ones());
-      if (auto path = resolve_urdf_filename(mesh.filename, base_dir_, search_dirs_)) {
+      if (auto path = resolve_urdf_filename(mesh.filename, base_dir_, packages_)) {
         mesh.resolved_path = path->string();
       } else {
         context_.warn(shape, "mesh file " + quote_text(mesh.filename) +
@@ -406,7 +406,7 @@ class UrdfReader {
 
   SourceContext context_;
   fs::path base_dir_;
-  std::vector<fs::path> search_dirs_;
+  PackageResolver packages_;
   std::vector<UrdfMaterial> robot_materials_;
   std::unordered_map<std::string, std::size_t> material_index_;
   std::unordered_map<std::string, UrdfMaterial> inline_materials_;
