@@ -215,7 +215,8 @@ std::set<std::string> urdf_joint_names(const std::string& urdf_path) {
 
 // Replaces MuJoCo's inertial parameters of every body by ones computed here in double
 // precision from the URDF: the link's own inertia plus those of the links fused into it
-// through fixed joints. (MuJoCo 2.2.2 diagonalizes inertias with ~1e-8 relative error.)
+// through fixed joints. (MuJoCo 2.2.2's own principal moments and frames reproduce Atlas's
+// URDF inertias only to ~1e-8 relative, 1.3e-7 for the head.)
 void set_exact_inertias(mjModel* m, const UrdfInertias& urdf) {
   for (int b = 1; b < m->nbody; ++b) {
     const char* name = mj_id2name(m, mjOBJ_BODY, b);

@@ -54,8 +54,9 @@ class MujocoPeer {
   /// `joints` lists robodyn's joints in robodyn's order (the floating one first); empty
   /// means "MuJoCo's own order" (the floating joint is then called "floating_base").
   /// `exact_inertias` (default) replaces MuJoCo's inertial parameters by ones computed in
-  /// double precision from the URDF (MuJoCo 2.2.2 diagonalizes off-diagonal inertias with
-  /// ~1e-8 relative error, too coarse for 1e-9 cross-checks); false keeps MuJoCo's own.
+  /// double precision from the URDF (MuJoCo 2.2.2's own reproduce Atlas's off-diagonal
+  /// URDF inertias only to ~1e-8 relative, too coarse for 1e-9 cross-checks); false keeps
+  /// MuJoCo's own.
   /// Throws robodyn::Error with MuJoCo's message if MuJoCo rejects the model, or naming
   /// the joints that do not match.
   MujocoPeer(const std::string& urdf_path, bool floating, std::vector<PeerJoint> joints = {},
