@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -18,7 +19,12 @@
 namespace {
 using namespace robodyn::qp;
 using Clock = std::chrono::steady_clock;
-constexpr int kSteps = 3000;
+// 3000 steps (6 s of control); ROBODYN_QP_BENCH_STEPS overrides it (e.g. for callgrind).
+int steps_from_environment() {
+  const char* v = std::getenv("ROBODYN_QP_BENCH_STEPS");
+  return v ? std::max(1, std::atoi(v)) : 3000;
+}
+const int kSteps = steps_from_environment();
 constexpr double kKktLimit = 1e-9;
 
 // Forwards to the Goldfarb–Idnani solver and records the duration of each call.

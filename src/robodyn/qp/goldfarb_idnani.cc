@@ -5,7 +5,6 @@
 #include "robodyn/qp/goldfarb_idnani.h"
 
 #include <Eigen/Cholesky>
-#include <Eigen/Jacobi>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -19,6 +18,28 @@ constexpr int8_t kDependentEquality = 2;
 
 bool finite_or_nan_free(const Eigen::Ref<const Eigen::VectorXd>& v) {
   return !v.array().isNaN().any();
+}
+
+// The Givens rotation (c, s) with c·a + s·b = r ≥ 0 and −s·a + c·b = 0.
+struct Givens {
+  double c, s, r;
+};
+Givens make_givens(double a, double b) {
+  const double r = std::sqrt(a * a + b * b);
+  return {a / r, b / r, r};
+}
+
+// x ← c·x + s·y, y ← −s·x + c·y over `length` contiguous entries: the same map that the
+// rotation applies to (a, b), so products with the rotated vectors stay consistent. Three
+// vectorized passes through a scratch buffer (Eigen's generic rotation kernel costs as much
+// in set-up as in arithmetic at these lengths, and a fused scalar loop is not vectorized
+// at -O2).
+void rotate(double* x, double* y, int length, const Givens& g, Eigen::VectorXd& scratch) {
+  Eigen::Map<Eigen::ArrayXd> a(x, length), b(y, length);
+  auto t = scratch.head(length).array();
+  t = a;
+  a = g.c * a + g.s * b;
+  b = g.c * b - g.s * t;
 }
 }  // namespace
 
@@ -46,6 +67,7 @@ void GoldfarbIdnaniSolver::reserve(int n, int me, int mi) {
   x_free_.setZero(n);
   d_.setZero(n);
   z_.setZero(n);
+  rotation_scratch_.setZero(n);
   r_step_.setZero(n);
   u_.setZero(n);
   work_.setZero(n);
@@ -114,11 +136,11 @@ bool GoldfarbIdnaniSolver::add_active(int c, int side) {
   if (outside <= tol * tol * d_.squaredNorm() || outside == 0.0) return false;
   for (int i = n - 1; i > q; --i) {
     if (d_[i] == 0.0) continue;
-    Eigen::JacobiRotation<double> rotation;
-    rotation.makeGivens(d_[i - 1], d_[i], &d_[i - 1]);
+    const Givens g = make_givens(d_[i - 1], d_[i]);
+    d_[i - 1] = g.r;
     d_[i] = 0.0;
     const int t = std::min(top_[i - 1], top_[i]);
-    j_.block(t, i - 1, n - t, 2).applyOnTheRight(0, 1, rotation);
+    rotate(&j_(t, i - 1), &j_(t, i), n - t, g, rotation_scratch_);
     top_[i - 1] = top_[i] = t;
   }
   r_.col(q).head(q + 1) = d_.head(q + 1);
@@ -141,14 +163,16 @@ void GoldfarbIdnaniSolver::remove_active(int position) {
     r_.col(j).head(j + 2) = r_.col(j + 1).head(j + 2);
   }
   for (int j = position; j + 1 < q; ++j) {
-    Eigen::JacobiRotation<double> rotation;
-    rotation.makeGivens(r_(j, j), r_(j + 1, j), &r_(j, j));
+    const Givens g = make_givens(r_(j, j), r_(j + 1, j));
+    r_(j, j) = g.r;
     r_(j + 1, j) = 0.0;
-    if (j + 2 < q) {
-      r_.block(j, j + 1, 2, q - j - 2).applyOnTheLeft(0, 1, rotation.adjoint());
+    for (int k = j + 1; k + 1 < q; ++k) {  // rows j, j+1 of R, remaining columns
+      const double a = r_(j, k), b = r_(j + 1, k);
+      r_(j, k) = g.c * a + g.s * b;
+      r_(j + 1, k) = g.c * b - g.s * a;
     }
     const int t = std::min(top_[j], top_[j + 1]);
-    j_.block(t, j, n_ - t, 2).applyOnTheRight(0, 1, rotation);
+    rotate(&j_(t, j), &j_(t, j + 1), n_ - t, g, rotation_scratch_);
     top_[j] = top_[j + 1] = t;
   }
   q_ = q - 1;

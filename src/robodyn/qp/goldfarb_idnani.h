@@ -105,6 +105,7 @@ class GoldfarbIdnaniSolver final : public QpSolver {
   Eigen::VectorXd r_step_;   // dual step direction R⁻¹ d₁ (n)
   Eigen::VectorXd u_;        // multipliers of the active set, ≥ 0 for inequalities (n)
   Eigen::VectorXd work_;     // scratch (n)
+  Eigen::VectorXd rotation_scratch_;  // scratch of rotate() (n)
   Eigen::VectorXd ineq_value_;  // A x (mi)
   Eigen::VectorXd ineq_norm_;   // ‖A row‖ (mi)
   std::vector<int> active_;       // constraint id per active position (capacity n)

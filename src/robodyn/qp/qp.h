@@ -1,0 +1,28 @@
+// robodyn::qp — parameterized convex QPs and a dense dual active-set solver (one map of the
+// module; include this header to get all of it).
+//
+// Modelling (problem.h, expression.h) — build once, re-solve without allocating:
+//   ProblemBuilder::add_variables / add_variable                       decision variables
+//   ProblemBuilder::add_scalar_parameter / add_vector_parameter /
+//                   add_matrix_parameter                                lazily evaluated data
+//   squared_norm(e), quadratic_form(e, Q), dot(c, e), w * q, q1 + q2     objective terms
+//   e == c, e <= c, e >= c, range(lo, e, hi)                            constraints
+//   Problem(builder, options); problem.solve(); value(x); dual(c)       solve and read back
+// Solving a dense QP directly (dense_qp.h, goldfarb_idnani.h, qp_solver.h):
+//   DenseQp                 min ½xᵀHx + gᵀx, A_eq x = b, l ≤ A x ≤ u, l_x ≤ x ≤ u_x
+//   GoldfarbIdnaniSolver    dual active-set solver, warm start, zero-allocation solve()
+//   QpSolver                interface for other backends
+// Tools:
+//   kkt_residuals(qp, solution)   (kkt.h)       optimality certificate
+//   FixedVariablePresolve         (presolve.h)  substitution of fixed variables
+//   read_qps / parse_qps          (qps_reader.h) QPS (MPS + QUADOBJ) files
+#pragma once
+
+#include "robodyn/qp/dense_qp.h"
+#include "robodyn/qp/expression.h"
+#include "robodyn/qp/goldfarb_idnani.h"
+#include "robodyn/qp/kkt.h"
+#include "robodyn/qp/presolve.h"
+#include "robodyn/qp/problem.h"
+#include "robodyn/qp/qp_solver.h"
+#include "robodyn/qp/qps_reader.h"
