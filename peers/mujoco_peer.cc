@@ -32,7 +32,10 @@ void warning_to_stderr(const char* message) {
 class TempDir {
  public:
   TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "robodyn_mujoco_peer_XXXXXX").string();
+    std::error_code ec;
+    const fs::path base = fs::temp_directory_path(ec);
+    if (ec) throw Error("MujocoPeer: no temporary directory: " + ec.message());
+    std::string pattern = (base / "robodyn_mujoco_peer_XXXXXX").string();
     if (!mkdtemp(pattern.data())) {
       throw Error("MujocoPeer: cannot create a temporary directory from " + pattern);
     }
