@@ -6,6 +6,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "robodyn/model/urdf_parser.h"
 
@@ -299,7 +300,8 @@ TEST(UrdfErrors, UnreadableFile) {
 
 TEST(UrdfErrors, ErrorLinesInFilesMatchTheFile) {
   // The same located message when the bad URDF comes from a file.
-  const std::filesystem::path path = std::filesystem::temp_directory_path() / "robodyn_urdf_errors_test_bad.urdf";
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("robodyn_urdf_errors_test_" + std::to_string(::getpid()) + ".urdf");
   {
     std::ofstream out(path);
     out << "<?xml version=\"1.0\"?>\n<robot name=\"r\">\n  <link name=\"a\"/>\n  <link name=\"a\"/>\n</robot>\n";
