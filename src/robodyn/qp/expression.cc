@@ -155,6 +155,15 @@ Coefficient operator*(const Coefficient& a, const Coefficient& b) {
   if (b.is_scalar() && a.node()->identity_scale()) {
     return Coefficient::identity(a.rows(), Coefficient(*a.node()->identity_scale()) * b);
   }
+  // M·(s·I) = s·M and (s·I)·M = s·M: never form a product with an identity (a variable's
+  // coefficient is I, so A * x would otherwise cost a matrix product at every solve).
+  for (const auto& [matrix, identity] : {std::pair{&a, &b}, std::pair{&b, &a}}) {
+    const auto* scale = identity->node()->identity_scale();
+    if (!scale || matrix->is_scalar()) continue;
+    if (a.cols() != b.rows()) break;  // reported below
+    if ((*scale)->is_constant() && (*scale)->value(1)(0, 0) == 1.0) return *matrix;
+    return *matrix * Coefficient(*scale);
+  }
   int rows, cols;
   if (a.is_scalar()) {
     rows = b.rows(), cols = b.cols();
