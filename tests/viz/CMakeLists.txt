@@ -8,6 +8,7 @@ target_compile_definitions(robodyn_viz_server_tests PRIVATE MSGPACK_NO_BOOST)
 # the viz module's npm ci) against browser_fixture, a scripted scene server.
 add_executable(robodyn_viz_browser_fixture browser_fixture.cc)
 target_link_libraries(robodyn_viz_browser_fixture PRIVATE robodyn_viz)
+target_compile_definitions(robodyn_viz_browser_fixture PRIVATE ROBODYN_MODELS_DIR="${ROBODYN_MODELS_DIR}")
 find_program(ROBODYN_CHROMIUM NAMES chromium chromium-browser)
 if(ROBODYN_VIZ_HAVE_WEB AND ROBODYN_CHROMIUM)
   add_test(NAME viz.browser

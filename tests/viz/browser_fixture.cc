@@ -2,6 +2,7 @@
 // Visualizer on an ephemeral port, prints "url <url>", then runs one command per stdin line
 // and answers one line each ("ok ...", or "error <message>").
 #include <Eigen/Geometry>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -98,6 +99,24 @@ void run(viz::Visualizer& v, const std::string& line) {
     viz::StaticHtmlStats stats;
     std::ofstream(file, std::ios::binary) << v.static_html(&stats);
     std::cout << "ok " << stats.messages << ' ' << stats.unique_meshes << std::endl;
+    return;
+  } else if (cmd == "atlas_meshes") {  // every Atlas OBJ, `copies` times, in a grid
+    int copies = 1;
+    in >> copies;
+    const auto dir = std::filesystem::path(ROBODYN_MODELS_DIR) / "atlas" / "urdf" / "meshes";
+    std::vector<viz::MeshFile> meshes;
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+      if (e.path().extension() == ".obj" && e.path().string().find("chull") == std::string::npos)
+        meshes.push_back(viz::MeshFile::load(e.path()));
+    int n = 0;
+    for (int c = 0; c < copies; ++c)
+      for (const auto& m : meshes) {
+        const std::string path = "/atlas/copy" + std::to_string(c) + "/mesh" + std::to_string(n % meshes.size());
+        v.set_object(path, viz::Geometry(m), {.color = {0.75, 0.75, 0.8, 1}});
+        v.set_transform(path, translation(0.4 * (n % 5) - 0.8, 0.4 * ((n / 5) % 5) - 0.8, 0));
+        ++n;
+      }
+    std::cout << "ok " << n << ' ' << v.scene_bytes() << std::endl;
     return;
   } else if (cmd == "drop") {  // the server side of browser 0's connection fails
     v.disconnect_browser_for_testing(0);

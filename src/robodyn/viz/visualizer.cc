@@ -33,7 +33,11 @@ Visualizer::Visualizer(VisualizerOptions options) : options_(std::move(options))
   so.max_inbound_frame = options_.max_inbound_frame;
   so.max_queued_bytes = options_.max_queued_bytes;
   WebServerHandlers h;
-  h.replay = [this] {
+  h.replay = [this](std::uint64_t session) {
+    {
+      std::lock_guard lock(reply_mutex_);
+      open_sessions_.insert(session);
+    }
     std::lock_guard lock(tree_mutex_);
     return tree_.replay();
   };
@@ -116,26 +120,38 @@ bool Visualizer::wait_for_browsers(int count, std::chrono::milliseconds timeout)
 
 bool Visualizer::flush(std::chrono::milliseconds timeout) { return server_->flush(timeout); }
 
-bool Visualizer::sync(std::chrono::milliseconds timeout) {
+bool Visualizer::sync(std::chrono::milliseconds timeout) { return wait_marker(send_marker(), timeout); }
+
+std::uint64_t Visualizer::send_marker() {
   std::uint64_t id;
   {
     std::lock_guard lock(reply_mutex_);
     id = next_echo_++;
   }
   auto m = std::make_shared<const std::vector<std::uint8_t>>(encode(echo_command(id)));
-  std::vector<std::uint64_t> waiting;
+  std::vector<std::uint64_t> asked;
   for (auto s : server_->sessions())
-    if (server_->send_to(s, m)) waiting.push_back(s);
+    if (server_->send_to(s, m)) asked.push_back(s);
+  std::lock_guard lock(reply_mutex_);
+  marker_sessions_[id] = std::move(asked);
+  return id;
+}
+
+bool Visualizer::wait_marker(std::uint64_t id, std::chrono::milliseconds timeout) {
   std::unique_lock lock(reply_mutex_);
-  return reply_cv_.wait_for(lock, timeout, [&] {
-    const auto open = server_->sessions();
-    for (auto s : waiting) {
-      if (std::find(open.begin(), open.end(), s) == open.end()) continue;  // gone: nothing to wait for
-      auto it = echo_seen_.find(s);
-      if (it == echo_seen_.end() || it->second < id) return false;
+  auto it = marker_sessions_.find(id);
+  if (it == marker_sessions_.end()) return true;  // already complete (or never sent)
+  const bool done = reply_cv_.wait_for(lock, timeout, [&] {
+    for (auto s : it->second) {
+      auto seen = echo_seen_.find(s);  // erased when the browser closes
+      if (seen != echo_seen_.end() && seen->second >= id) continue;
+      if (seen == echo_seen_.end() && !open_sessions_.count(s)) continue;
+      return false;
     }
     return true;
   });
+  if (done) marker_sessions_.erase(it);
+  return done;
 }
 
 CapturedImage Visualizer::capture_image(int xres, int yres, std::chrono::milliseconds timeout) {
@@ -201,6 +217,7 @@ void Visualizer::on_browser_message(std::uint64_t session, bool text, std::strin
 void Visualizer::on_browser_closed(std::uint64_t session) {
   std::lock_guard lock(reply_mutex_);
   echo_seen_.erase(session);
+  open_sessions_.erase(session);
   if (session == capture_session_ && !capture_png_) capture_error_ = "the browser disconnected before replying";
   reply_cv_.notify_all();
 }

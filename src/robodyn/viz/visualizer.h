@@ -19,6 +19,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 
@@ -96,6 +97,11 @@ class Visualizer {
   /// Waits until every connected browser running robodyn's client confirms it has applied
   /// all earlier commands (an echo round trip). False on timeout.
   bool sync(std::chrono::milliseconds timeout = std::chrono::seconds(30));
+  /// The two halves of sync, for pipelining: send_marker queues an echo request to every
+  /// browser and returns its id at once; wait_marker blocks until each of those browsers
+  /// answered it (or went away). False on timeout.
+  std::uint64_t send_marker();
+  bool wait_marker(std::uint64_t id, std::chrono::milliseconds timeout = std::chrono::seconds(30));
   /// Asks the oldest connected browser to render an xres × yres PNG (waits for a browser
   /// if none is connected). Throws robodyn::Error on timeout or a bad reply.
   CapturedImage capture_image(int xres = 1920, int yres = 1080,
@@ -130,6 +136,8 @@ class Visualizer {
   std::condition_variable reply_cv_;
   std::uint64_t next_echo_ = 1;
   std::map<std::uint64_t, std::uint64_t> echo_seen_;  // session → last echo id answered
+  std::map<std::uint64_t, std::vector<std::uint64_t>> marker_sessions_;  // marker → browsers asked
+  std::set<std::uint64_t> open_sessions_;                                 // browsers not yet closed
   std::mutex capture_call_mutex_;                     // one capture at a time
   std::uint64_t capture_session_ = 0;
   std::optional<std::vector<std::uint8_t>> capture_png_;

@@ -72,8 +72,13 @@ struct WsSession : std::enable_shared_from_this<WsSession> {
   void run(http::request<http::string_body> req) {
     websocket::stream_base::timeout t{};
     t.handshake_timeout = std::chrono::seconds(30);
-    t.idle_timeout = server.options.idle_timeout;
-    t.keep_alive_pings = true;
+    if (server.options.idle_timeout.count() > 0) {
+      t.idle_timeout = server.options.idle_timeout;
+      t.keep_alive_pings = true;
+    } else {
+      t.idle_timeout = websocket::stream_base::none();
+      t.keep_alive_pings = false;
+    }
     ws.set_option(t);
     ws.read_message_max(server.options.max_inbound_frame);
     ws.binary(true);
@@ -95,7 +100,7 @@ struct WsSession : std::enable_shared_from_this<WsSession> {
       server.sessions[id] = shared_from_this();
       if (server.handlers.replay) {
         try {
-          for (auto& m : server.handlers.replay()) server.queue_locked(*this, m);
+          for (auto& m : server.handlers.replay(id)) server.queue_locked(*this, m);
         } catch (const std::exception& e) {
           server.log(LogLevel::error, std::string("viz: replay failed: ") + e.what());
         }
@@ -299,7 +304,13 @@ struct HttpSession : std::enable_shared_from_this<HttpSession> {
 void WebServer::Impl::do_accept() {
   acceptor.async_accept(net::make_strand(ioc), [this](beast::error_code ec, tcp::socket socket) {
     if (ec == net::error::operation_aborted) return;
-    if (!ec) std::make_shared<HttpSession>(*this, std::move(socket))->do_read();
+    if (!ec) {
+      // Small frames (one pose each) must leave at once, not wait for Nagle's coalescing.
+      boost::system::error_code ignore;
+      socket.set_option(tcp::no_delay(true), ignore);
+      socket.set_option(net::socket_base::keep_alive(true), ignore);
+      std::make_shared<HttpSession>(*this, std::move(socket))->do_read();
+    }
     else log(LogLevel::warning, "viz: accept failed: " + ec.message());
     do_accept();
   });

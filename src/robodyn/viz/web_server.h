@@ -35,12 +35,15 @@ struct WebServerOptions {
   std::optional<int> port;                    // nullopt: first free in [7000, 8000); 0: ephemeral
   std::size_t max_inbound_frame = 16u << 20;  // bytes; larger frames close the connection
   std::size_t max_queued_bytes = 1u << 30;    // per browser; further behind → disconnected
-  std::chrono::seconds idle_timeout{60};      // silent browser (no pong) → disconnected
+  // A browser silent this long (no pong to our pings) is disconnected; 0 disables it. Off by
+  // default: a browser busy parsing a large replay stops reading and cannot answer pings,
+  // and stalls are caught by max_queued_bytes instead.
+  std::chrono::seconds idle_timeout{0};
 };
 
 struct WebServerHandlers {
   /// Called under the server mutex when a browser's WebSocket opens: what to replay to it.
-  std::function<std::vector<Message>()> replay;
+  std::function<std::vector<Message>(std::uint64_t session)> replay;
   /// A frame from a browser (on the server thread). `text` tells a text frame from binary.
   std::function<void(std::uint64_t session, bool text, std::string_view payload)> message;
   /// A browser's WebSocket closed (on the server thread).

@@ -1,7 +1,7 @@
 // msgpack with MeshCat's typed-array extensions (protocol notes §3): ext 0x12 Uint8Array,
 // 0x15 Int32Array, 0x16 Uint32Array, 0x17 Float32Array, little-endian element bytes.
 // Each is decoded into a fresh, aligned typed array (never a view into the frame).
-import { ExtensionCodec, decode, encode } from '@msgpack/msgpack';
+import { Decoder, Encoder, ExtensionCodec } from '@msgpack/msgpack';
 
 const extensionCodec = new ExtensionCodec();
 
@@ -29,12 +29,17 @@ register(0x15, Int32Array);
 register(0x16, Uint32Array);
 register(0x17, Float32Array);
 
+// One decoder and encoder for the page: building them per message costs more than the
+// decoding itself at 1 kHz update rates.
+const decoder = new Decoder({ extensionCodec });
+const encoder = new Encoder({ extensionCodec });
+
 export function decodeMessage(bytes) {
-  return decode(bytes, { extensionCodec });
+  return decoder.decode(bytes);
 }
 
 export function encodeMessage(value) {
-  return encode(value, { extensionCodec });
+  return encoder.encode(value);
 }
 
 export function base64ToBytes(text) {

@@ -46,9 +46,15 @@ export class Viewer {
     this.connection = null;
     this.commandsHandled = 0;
     this.framesRendered = 0;
+    this.lastMessage = 0;  // performance.now() of the last message
+    this.lastRender = 0;
+    this.framePeriod = 16;  // smoothed ms between frames drawn back to back
+    this.renderedLastCallback = false;
     this.errors = [];
     this.listeners = { tree: [], animation: [] };
     this.tree = new SceneTree(this.scene);
+    this.nodeCache = new Map();  // path string → SceneNode, for the set_transform hot path
+    this.scratchMatrix = new THREE.Matrix4();
     this.background = { top: [0.95, 0.95, 1.0], bottom: [0.6, 0.62, 0.7], visible: true };
     this.createDefaultScene();
     this.dirty = true;
@@ -110,6 +116,7 @@ export class Viewer {
   reset() {
     this.stopAnimation();
     this.tree.clear();
+    this.nodeCache.clear();
     this.background = { top: [0.95, 0.95, 1.0], bottom: [0.6, 0.62, 0.7], visible: true };
     this.createDefaultScene();
     this.treeChanged();
@@ -133,8 +140,18 @@ export class Viewer {
       this.dirty = true;
       this.emit('animation');
     }
+    const now = performance.now();
+    // How long a frame takes here, measured between two frames drawn back to back.
+    if (this.renderedLastCallback) this.framePeriod = 0.8 * this.framePeriod + 0.2 * (now - this.lastRender);
+    this.renderedLastCallback = false;
     if (!this.dirty) return;
+    // While messages stream in on a machine that draws slowly (software WebGL, < 20 frames
+    // a second), drawing takes the CPU the messages need: then draw once a second.
+    const streaming = now - this.lastMessage < 50;
+    if (streaming && this.framePeriod > 50 && now - this.lastRender < 1000) return;
     this.dirty = false;
+    this.lastRender = now;
+    this.renderedLastCallback = true;
     this.renderer.render(this.scene, this.camera);
     this.framesRendered += 1;
   }
@@ -145,6 +162,7 @@ export class Viewer {
 
   // ---- commands -------------------------------------------------------------------------
   handleBytes(bytes) {
+    this.lastMessage = performance.now();
     let command;
     try {
       command = decodeMessage(bytes);
@@ -200,16 +218,26 @@ export class Viewer {
     this.treeChanged();
   }
 
+  findNode(path) {
+    let node = this.nodeCache.get(path);
+    if (node === undefined) {
+      node = this.tree.find(path);
+      this.nodeCache.set(path, node);
+    }
+    return node;
+  }
+
   setTransform(path, matrix) {
-    const node = this.tree.find(path);
-    const m = new THREE.Matrix4().fromArray(Array.from(matrix));
-    m.decompose(node.object.position, node.object.quaternion, node.object.scale);
+    if (!matrix || matrix.length !== 16) throw new Error('matrix must hold 16 numbers');
+    const node = this.findNode(path);
+    this.scratchMatrix.fromArray(matrix).decompose(node.object.position, node.object.quaternion, node.object.scale);
   }
 
   deletePath(path) {
     if (splitPath(path).length === 0) throw new Error('refusing to delete the root');
     const node = this.tree.find(path, false);
     if (node) node.remove();
+    this.nodeCache.clear();
     this.treeChanged();
   }
 
