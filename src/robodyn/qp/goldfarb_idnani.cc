@@ -4,7 +4,6 @@
 // d = Jᵀ n_p, z = J₂ d₂ the primal and r = R⁻¹ d₁ the dual step directions.
 #include "robodyn/qp/goldfarb_idnani.h"
 
-#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -222,24 +221,39 @@ bool GoldfarbIdnaniSolver::factor_hessian(const DenseQp& qp, QpSolution& solutio
     for (int i = j; i < n; ++i) cholesky_(i, j) = qp.hessian(n - 1 - j, n - 1 - i);
   }
   cholesky_.diagonal().array() += eps;
-  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(cholesky_);
-  if (llt.info() != Eigen::Success) {
+  // Left-looking Cholesky, one matrix-vector product per column: at these sizes it beats
+  // Eigen's blocked LLT, whose 8-wide blocks spend more in packing than in arithmetic.
+  bool positive_definite = true;
+  for (int j = 0; j < n && positive_definite; ++j) {
+    if (j > 0) {
+      cholesky_.col(j).tail(n - j).noalias() -=
+          cholesky_.block(j, 0, n - j, j) * cholesky_.row(j).head(j).transpose();
+    }
+    const double pivot = cholesky_(j, j);
+    if (!(pivot > 0.0) || !std::isfinite(pivot)) {
+      positive_definite = false;
+      break;
+    }
+    cholesky_(j, j) = std::sqrt(pivot);
+    cholesky_.col(j).tail(n - j - 1) /= cholesky_(j, j);
+  }
+  if (!positive_definite) {
     solution.set_message(
         "not convex: the Hessian%s is not positive definite (Cholesky failed); for a "
         "positive semi-definite problem set hessian_regularization > 0",
         eps > 0 ? " plus regularization" : "");
     return false;
   }
-  // L̃⁻¹ column by column (forward substitution on e_j, skipping the known zeros), then
-  // J₀ = U⁻ᵀ = P L̃⁻ᵀ P, i.e. J₀(i, j) = L̃⁻¹(n−1−j, n−1−i): lower triangular.
-  for (int j = 0; j < n; ++j) {
-    auto x = inverse_.col(j);
-    x.segment(j, n - j).setZero();
-    x[j] = 1.0;
-    for (int k = j; k < n; ++k) {
-      x[k] /= cholesky_(k, k);
-      if (k + 1 < n) x.segment(k + 1, n - k - 1) -= x[k] * cholesky_.col(k).segment(k + 1, n - k - 1);
+  // L̃⁻¹ row by row: row i is −L̃(i, 0:i) L̃⁻¹(0:i, 0:i) / L̃(i, i), one triangular
+  // matrix-vector product per row (n calls, n³/6 multiply-adds).
+  for (int i = 0; i < n; ++i) {
+    const double inverse_diagonal = 1.0 / cholesky_(i, i);
+    if (i > 0) {
+      work_.head(i).noalias() = inverse_.topLeftCorner(i, i).triangularView<Eigen::Lower>().transpose() *
+                                cholesky_.row(i).head(i).transpose();
+      inverse_.row(i).head(i) = -inverse_diagonal * work_.head(i).transpose();
     }
+    inverse_(i, i) = inverse_diagonal;
   }
   j_initial_.setZero();
   for (int j = 0; j < n; ++j) {
