@@ -175,6 +175,17 @@ TEST(GoldfarbIdnani, ReportsNotConvexWithoutRegularization) {
   EXPECT_NE(s.message().find("positive definite"), std::string_view::npos) << s.message();
 }
 
+// A PSD Hessian (a zero direction) without regularization is not accepted: its Cholesky
+// pivot is zero, and the message points at the variable.
+TEST(GoldfarbIdnani, ReportsSemidefiniteHessianWithoutRegularization) {
+  DenseQp qp(3, 0, 0);
+  qp.hessian << 1, 1, 0, 1, 1, 0, 0, 0, 2;  // x1 = −x2 is a flat direction
+  GoldfarbIdnaniSolver solver;
+  QpSolution s;
+  EXPECT_EQ(solver.solve(qp, s), QpStatus::kNotConvex);
+  EXPECT_NE(s.message().find("hessian_regularization"), std::string_view::npos) << s.message();
+}
+
 TEST(GoldfarbIdnani, ReportsUnboundedLinearProgramWithRegularization) {
   DenseQp qp(2, 0, 1);  // minimize −x1 − x2 subject to x1 − x2 ≤ 1: unbounded along (1, 1)
   qp.linear << -1, -1;

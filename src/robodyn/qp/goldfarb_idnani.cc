@@ -223,15 +223,22 @@ bool GoldfarbIdnaniSolver::factor_hessian(const DenseQp& qp, QpSolution& solutio
   cholesky_.diagonal().array() += eps;
   // Left-looking Cholesky, one matrix-vector product per column: at these sizes it beats
   // Eigen's blocked LLT, whose 8-wide blocks spend more in packing than in arithmetic.
+  // A pivot at rounding level (≤ ε·max diag) means H is singular to working precision.
+  const double pivot_floor =
+      std::numeric_limits<double>::epsilon() * (n > 0 ? cholesky_.diagonal().cwiseAbs().maxCoeff() : 0.0);
   bool positive_definite = true;
+  int failed_variable = -1;
+  double failed_pivot = 0.0;
   for (int j = 0; j < n && positive_definite; ++j) {
     if (j > 0) {
       cholesky_.col(j).tail(n - j).noalias() -=
           cholesky_.block(j, 0, n - j, j) * cholesky_.row(j).head(j).transpose();
     }
     const double pivot = cholesky_(j, j);
-    if (!(pivot > 0.0) || !std::isfinite(pivot)) {
+    if (!(pivot > pivot_floor) || !std::isfinite(pivot)) {
       positive_definite = false;
+      failed_variable = n - 1 - j;
+      failed_pivot = pivot;
       break;
     }
     cholesky_(j, j) = std::sqrt(pivot);
@@ -239,9 +246,9 @@ bool GoldfarbIdnaniSolver::factor_hessian(const DenseQp& qp, QpSolution& solutio
   }
   if (!positive_definite) {
     solution.set_message(
-        "not convex: the Hessian%s is not positive definite (Cholesky failed); for a "
-        "positive semi-definite problem set hessian_regularization > 0",
-        eps > 0 ? " plus regularization" : "");
+        "not convex: the Hessian%s is not positive definite (Cholesky pivot %g at variable "
+        "%d); for a positive semi-definite problem set hessian_regularization > 0",
+        eps > 0 ? " plus regularization" : "", failed_pivot, failed_variable);
     return false;
   }
   // L̃⁻¹ row by row: row i is −L̃(i, 0:i) L̃⁻¹(0:i, 0:i) / L̃(i, i), one triangular
