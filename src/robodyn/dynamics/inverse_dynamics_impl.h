@@ -7,28 +7,34 @@
 namespace robodyn {
 namespace detail {
 
-// Motion m_P in parent coordinates → child coordinates, with X_PB = (R, p):
-// ω_B = Rᵀ ω, v_B = Rᵀ (v − p × ω).
+// e_k × x and x × e_k for a coordinate axis k, without multiplications.
 template <typename T>
-inline Motion<T> motion_to_child(const Transform<T>& X_PB, const Motion<T>& m) {
-  return Motion<T>(X_PB.R.transpose() * m.ang, X_PB.R.transpose() * (m.lin - X_PB.p.cross(m.ang)));
+inline Vec3<T> cross_axis(const Vec3<T>& x, int k, const T& s) {  // x × (s e_k)
+  switch (k) {
+    case 0: return Vec3<T>(T(0), x[2] * s, -x[1] * s);
+    case 1: return Vec3<T>(-x[2] * s, T(0), x[0] * s);
+    default: return Vec3<T>(x[1] * s, -x[0] * s, T(0));
+  }
 }
 
-// Force f_B in child coordinates → parent coordinates: n_P = R n + p × (R f), f_P = R f.
+// Body-frame inertia times motion (spatial_inertia.h's product, written out).
 template <typename T>
-inline Force<T> force_to_parent(const Transform<T>& X_PB, const Force<T>& f) {
-  const Vec3<T> lin = kernels::mul3(X_PB.R, f.lin);
-  return Force<T>(kernels::mul3(X_PB.R, f.ang) + X_PB.p.cross(lin), lin);
+inline void inertia_times(const SpatialInertia<T>& I, const Vec3<T>& w, const Vec3<T>& v,
+                          Vec3<T>& n, Vec3<T>& f) {
+  n = kernels::mul3(I.I, w) + I.h.cross(v);
+  f = I.mass * v - I.h.cross(w);
 }
 
-// The Newton–Euler passes in body coordinates (Featherstone Table 5.1): only the
-// parent-to-child transforms are needed, never the world poses. `vdot` may be null for
-// v̇ = 0. result.accelerations and result.body_forces hold body-frame values afterwards.
+// The Newton–Euler passes in body coordinates (Featherstone, RBDA Table 5.1): only the
+// parent-to-child transforms are needed, never the world poses. Revolute joints about a
+// coordinate axis (most of a humanoid's) take a path where S = ±e_k makes every product
+// with S an element selection. `vdot` may be null for v̇ = 0. result.velocities,
+// result.accelerations and result.body_forces hold body-frame values afterwards.
 template <typename T>
-void newton_euler(MechanismState<T>& state, DynamicsResult<T>& result, const T* vdot,
-                  T* tau, ExternalWrenches<T> external) {
+void newton_euler(MechanismState<T>& state, DynamicsResult<T>& result, const T* vdot, T* tau,
+                  ExternalWrenches<T> external) {
   const Mechanism& m = state.mechanism();
-  state.update_joint_transforms();
+  const Transform<T>* X_PB = state.parent_child_transforms().data();
   const int nb = m.num_bodies();
   const int* parent = m.parent_bodies().data();
   const int* v_index = m.body_v_index().data();
@@ -40,29 +46,66 @@ void newton_euler(MechanismState<T>& state, DynamicsResult<T>& result, const T* 
   V[0] = Motion<T>();
   a[0] = Motion<T>(Vec3<T>::Zero(), Vec3<T>(-state.gravity()));
   for (int b = 1; b < nb; ++b) {
-    const Transform<T>& X = state.X_parent_child(b);
-    const Mat6<T>& S = state.S_child(b);
-    Vec6<T> vj = Vec6<T>::Zero();
-    Vec6<T> aj = Vec6<T>::Zero();
-    for (int k = 0; k < nv[b]; ++k) {
-      vj += S.col(k) * v[v_index[b] + k];
-      if (vdot != nullptr) aj += S.col(k) * vdot[v_index[b] + k];
+    const Transform<T>& X = X_PB[b];
+    const Motion<T>& Vp = V[parent[b]];
+    const Motion<T>& ap = a[parent[b]];
+    // Parent quantities in this body's coordinates: ω' = Rᵀ ω, v' = Rᵀ (v − p × ω).
+    Vec3<T> w = kernels::mul3t(X.R, Vp.ang);
+    Vec3<T> vl = kernels::mul3t(X.R, Vec3<T>(Vp.lin - X.p.cross(Vp.ang)));
+    Vec3<T> aw = kernels::mul3t(X.R, ap.ang);
+    Vec3<T> al = kernels::mul3t(X.R, Vec3<T>(ap.lin - X.p.cross(ap.ang)));
+    const int k = state.revolute_axis(b);
+    if (k >= 0) {
+      const T sign(state.revolute_axis_sign(b));
+      const T qd = v[v_index[b]] * sign;
+      w[k] += qd;
+      aw += cross_axis(w, k, qd);  // V × (S q̇): ω × e_k q̇ and v × e_k q̇
+      al += cross_axis(vl, k, qd);
+      if (vdot != nullptr) aw[k] += vdot[v_index[b]] * sign;
+    } else {
+      const Mat6<T>& S = state.S_child(b);
+      Vec6<T> vj = Vec6<T>::Zero(), aj = Vec6<T>::Zero();
+      for (int c = 0; c < nv[b]; ++c) {
+        vj += S.col(c) * v[v_index[b] + c];
+        if (vdot != nullptr) aj += S.col(c) * vdot[v_index[b] + c];
+      }
+      const Vec3<T> wj = vj.template head<3>(), lj = vj.template tail<3>();
+      w += wj;
+      vl += lj;
+      aw += aj.template head<3>() + w.cross(wj);
+      al += aj.template tail<3>() + w.cross(lj) + vl.cross(wj);
     }
-    const Motion<T> Vj(vj);
-    V[b] = motion_to_child(X, V[parent[b]]) + Vj;
-    a[b] = motion_to_child(X, a[parent[b]]) + Motion<T>(aj) + V[b].cross(Vj);
+    V[b].ang = w;
+    V[b].lin = vl;
+    a[b].ang = aw;
+    a[b].lin = al;
     const SpatialInertia<T>& I = state.body_inertia(b);
-    f[b] = I * a[b] + cross(V[b], I * V[b]);
+    Vec3<T> hn, hf, fn, ff;
+    inertia_times(I, w, vl, hn, hf);   // momentum I V
+    inertia_times(I, aw, al, fn, ff);  // I a
+    f[b].ang = fn + w.cross(hn) + vl.cross(hf);  // + V ×* (I V)
+    f[b].lin = ff + w.cross(hf);
     if (!external.empty()) {
       const Transform<T>& X_WB = state.X_WB(b);
       f[b] -= transform(external[b], X_WB.inverse());
     }
   }
   for (int b = nb - 1; b > 0; --b) {
-    const Mat6<T>& S = state.S_child(b);
-    for (int k = 0; k < nv[b]; ++k)
-      tau[v_index[b] + k] = S.col(k).template head<3>().dot(f[b].ang) + S.col(k).template tail<3>().dot(f[b].lin);
-    if (parent[b] != 0) f[parent[b]] += force_to_parent(state.X_parent_child(b), f[b]);
+    const int k = state.revolute_axis(b);
+    if (k >= 0) {
+      tau[v_index[b]] = f[b].ang[k] * T(state.revolute_axis_sign(b));
+    } else {
+      const Mat6<T>& S = state.S_child(b);
+      for (int c = 0; c < nv[b]; ++c)
+        tau[v_index[b] + c] = S.col(c).template head<3>().dot(f[b].ang) + S.col(c).template tail<3>().dot(f[b].lin);
+    }
+    if (parent[b] != 0) {
+      // Child force in parent coordinates: n = R n' + p × (R f'), f = R f'.
+      const Transform<T>& X = X_PB[b];
+      const Vec3<T> lin = kernels::mul3(X.R, f[b].lin);
+      f[parent[b]].ang += kernels::mul3(X.R, f[b].ang) + X.p.cross(lin);
+      f[parent[b]].lin += lin;
+    }
   }
 }
 

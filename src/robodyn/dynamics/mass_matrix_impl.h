@@ -10,13 +10,13 @@ void mass_matrix(MechanismState<T>& state, MatX<T>& M) {
   const Mechanism& m = state.mechanism();
   const int nv = m.nv();
   assert(M.rows() == nv && M.cols() == nv);
-  state.update_composite();
+  const SpatialInertia<T>* composite = state.composite_inertias().data();
   const Mat6X<T>& S = state.S_W();
   const int* dof_parent = m.dof_parent().data();
   const BodyId* dof_body = m.dof_body().data();
   M.setZero();
   for (int k = 0; k < nv; ++k) {
-    const SpatialInertia<T>& Ic = state.composite_inertia_W(dof_body[k]);
+    const SpatialInertia<T>& Ic = composite[dof_body[k]];
     const Vec3<T> w = S.col(k).template head<3>(), v = S.col(k).template tail<3>();
     Vec6<T> F;
     F.template head<3>() = Ic.I * w + Ic.h.cross(v);

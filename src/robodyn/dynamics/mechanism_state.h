@@ -55,6 +55,9 @@ class MechanismState {
   const Transform<T>& X_parent_child(BodyId b) { update_joint_transforms(); return X_PB_[b]; }
   /// Motion subspace of body b's joint in the body's own frame (first nv columns).
   const Mat6<T>& S_child(BodyId b) const { return S_child_[b - 1]; }
+  /// For a revolute joint about ±e_k of its frame: k (else −1) and the sign, per body.
+  int revolute_axis(BodyId b) const { return body_axis_k_[b]; }
+  double revolute_axis_sign(BodyId b) const { return body_axis_sign_[b]; }
   /// Motion subspaces of all joints in world, one column per velocity coordinate.
   const Mat6X<T>& S_W() { update_positions(); return S_W_; }
   const SpatialInertia<T>& inertia_W(BodyId b) { update_positions(); return inertia_W_[b]; }
@@ -66,6 +69,14 @@ class MechanismState {
   const Motion<T>& joint_bias_W(BodyId b) { update_velocities(); return joint_bias_W_[b]; }
   /// Inertia of the subtree rooted at body b, in world.
   const SpatialInertia<T>& composite_inertia_W(BodyId b) { update_composite(); return composite_W_[b]; }
+
+  // Whole arrays (index = BodyId), updated once per call: for algorithms' inner loops.
+  const std::vector<Transform<T>>& parent_child_transforms() { update_joint_transforms(); return X_PB_; }
+  const std::vector<Transform<T>>& world_transforms() { update_positions(); return X_WB_; }
+  const std::vector<SpatialInertia<T>>& world_inertias() { update_positions(); return inertia_W_; }
+  const std::vector<SpatialInertia<T>>& composite_inertias() { update_composite(); return composite_W_; }
+  const std::vector<Motion<T>>& world_twists() { update_velocities(); return V_WB_; }
+  const std::vector<Motion<T>>& joint_biases() { update_velocities(); return joint_bias_W_; }
 
   void update_joint_transforms();
   void update_positions();
@@ -90,6 +101,8 @@ class MechanismState {
   // whether the joint frame is only translated from the parent (R_PJ = 1, most URDFs).
   std::vector<signed char> axis_k_, pj_pure_translation_;
   std::vector<double> axis_sign_;
+  std::vector<int> body_axis_k_;
+  std::vector<double> body_axis_sign_;
   std::vector<Mat6<T>> S_child_;  // per joint, first nv columns
   Vec3<T> gravity_;
 

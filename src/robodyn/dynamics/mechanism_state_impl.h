@@ -38,6 +38,12 @@ MechanismState<T>::MechanismState(const Mechanism& mechanism) : mechanism_(&mech
       }
     pj_pure_translation_[j] = (m.joint(j).X_PJ.R - Mat3<double>::Identity()).norm() == 0.0;
   }
+  body_axis_k_.assign(nb, -1);
+  body_axis_sign_.assign(nb, 1.0);
+  for (JointId j : m.joints_of_type(JointType::revolute)) {
+    body_axis_k_[j + 1] = axis_k_[j];
+    body_axis_sign_[j + 1] = axis_sign_[j];
+  }
   gravity_ = m.gravity().template cast<T>();
   X_PB_.resize(nb);
   X_WB_.resize(nb);

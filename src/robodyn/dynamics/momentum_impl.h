@@ -27,7 +27,9 @@ Vec3<T> center_of_mass_velocity(MechanismState<T>& state) {
 template <typename T>
 Momentum<T> momentum(MechanismState<T>& state) {
   Momentum<T> h;
-  for (int b = 1; b < state.mechanism().num_bodies(); ++b) h += state.inertia_W(b) * state.V_WB(b);
+  const auto& V = state.world_twists();
+  const auto& I = state.world_inertias();
+  for (int b = 1; b < state.mechanism().num_bodies(); ++b) h += I[b] * V[b];
   return h;
 }
 
@@ -36,8 +38,9 @@ void momentum_matrix(MechanismState<T>& state, Mat6X<T>& A) {
   const Mechanism& m = state.mechanism();
   A.resize(6, m.nv());
   const Mat6X<T>& S = state.S_W();
+  const auto& composite = state.composite_inertias();
   for (int k = 0; k < m.nv(); ++k) {
-    const SpatialInertia<T>& Ic = state.composite_inertia_W(m.dof_body()[k]);
+    const SpatialInertia<T>& Ic = composite[m.dof_body()[k]];
     const Vec3<T> w = S.col(k).template head<3>(), v = S.col(k).template tail<3>();
     A.col(k).template head<3>() = Ic.I * w + Ic.h.cross(v);
     A.col(k).template tail<3>() = Ic.mass * v - Ic.h.cross(w);

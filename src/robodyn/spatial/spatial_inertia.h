@@ -61,7 +61,10 @@ struct SpatialInertia {
   Mat6<T> matrix() const {
     Mat6<T> M;
     const Mat3<T> H = hat(h);
-    M << I, H, H.transpose(), mass * Mat3<T>::Identity();
+    M.template topLeftCorner<3, 3>() = I;
+    M.template topRightCorner<3, 3>() = H;
+    M.template bottomLeftCorner<3, 3>() = H.transpose();
+    M.template bottomRightCorner<3, 3>() = mass * Mat3<T>::Identity();
     return M;
   }
   template <typename U>

@@ -20,7 +20,12 @@ struct Motion {
   Motion() = default;
   Motion(const Vec3<T>& angular, const Vec3<T>& linear) : ang(angular), lin(linear) {}
   explicit Motion(const Vec6<T>& v) : ang(v.template head<3>()), lin(v.template tail<3>()) {}
-  Vec6<T> vector() const { return (Vec6<T>() << ang, lin).finished(); }
+  Vec6<T> vector() const {  // (the comma initializer would go through dynamic-size blocks)
+    Vec6<T> out;
+    out.template head<3>() = ang;
+    out.template tail<3>() = lin;
+    return out;
+  }
 
   Motion operator+(const Motion& o) const { ROBODYN_FRAME_CHECK(frame, o.frame); return tagged(ang + o.ang, lin + o.lin); }
   Motion operator-(const Motion& o) const { ROBODYN_FRAME_CHECK(frame, o.frame); return tagged(ang - o.ang, lin - o.lin); }
@@ -48,7 +53,12 @@ struct Force {
   Force() = default;
   Force(const Vec3<T>& angular, const Vec3<T>& linear) : ang(angular), lin(linear) {}
   explicit Force(const Vec6<T>& f) : ang(f.template head<3>()), lin(f.template tail<3>()) {}
-  Vec6<T> vector() const { return (Vec6<T>() << ang, lin).finished(); }
+  Vec6<T> vector() const {  // (the comma initializer would go through dynamic-size blocks)
+    Vec6<T> out;
+    out.template head<3>() = ang;
+    out.template tail<3>() = lin;
+    return out;
+  }
   /// The wrench of force `f` applied at point `p` (both in the same coordinates).
   static Force at_point(const Vec3<T>& p, const Vec3<T>& f) { return Force(p.cross(f), f); }
 
