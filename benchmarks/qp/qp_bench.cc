@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -46,6 +47,14 @@ class TimedSolver final : public QpSolver {
   GoldfarbIdnaniSolver solver_;
 };
 
+// CPU time of this thread, µs: unlike the wall clock it excludes time spent preempted,
+// which dominates the tails on a shared, loaded machine.
+double thread_cpu_us() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e6 * double(t.tv_sec) + 1e-3 * double(t.tv_nsec);
+}
+
 double percentile(std::vector<double> v, double p) {
   std::sort(v.begin(), v.end());
   return v[std::min(v.size() - 1, std::size_t(p * double(v.size() - 1) + 0.5))];
@@ -55,6 +64,7 @@ struct Row {
   std::string name;
   double solver_min, solver_median, solver_p99, total_min, total_median, total_p99;
   double iterations_median, iterations_max, active_median, active_max, kkt;
+  double cpu_min, cpu_median, cpu_p99;
 };
 std::vector<Row> g_rows;
 
@@ -68,14 +78,17 @@ void atlas_qp(benchmark::State& state, const char* name, bool warm, bool presolv
   TimedSolver* timed = timed_owner.get();
   qp.problem.set_solver(std::move(timed_owner));
   qp.problem.solve();  // first solve: the set-up pass
-  std::vector<double> solver_us, total_us, iterations, active;
+  std::vector<double> solver_us, total_us, cpu_us, iterations, active;
+  cpu_us.reserve(kSteps);
   solver_us.reserve(kSteps), total_us.reserve(kSteps), iterations.reserve(kSteps), active.reserve(kSteps);
   double worst_kkt = 0;
   for (auto _ : state) {
     model.step();
+    const double cpu_start = thread_cpu_us();
     const auto start = Clock::now();
     qp.problem.solve();
     const double us = std::chrono::duration<double, std::micro>(Clock::now() - start).count();
+    cpu_us.push_back(thread_cpu_us() - cpu_start);
     state.SetIterationTime(us * 1e-6);
     if (qp.problem.status() != QpStatus::kOptimal) {
       state.SkipWithError(std::string(qp.problem.message()).c_str());
@@ -96,7 +109,9 @@ void atlas_qp(benchmark::State& state, const char* name, bool warm, bool presolv
   Row row{name, percentile(solver_us, 0.0), percentile(solver_us, 0.5), percentile(solver_us, 0.99),
           percentile(total_us, 0.0), percentile(total_us, 0.5), percentile(total_us, 0.99),
           percentile(iterations, 0.5), percentile(iterations, 1.0), percentile(active, 0.5),
-          percentile(active, 1.0), worst_kkt};
+          percentile(active, 1.0), worst_kkt, percentile(cpu_us, 0.0), percentile(cpu_us, 0.5),
+          percentile(cpu_us, 0.99)};
+  state.counters["cpu_median_us"] = row.cpu_median;
   state.counters["solver_min_us"] = row.solver_min;
   state.counters["solver_median_us"] = row.solver_median;
   state.counters["solver_p99_us"] = row.solver_p99;
@@ -122,12 +137,13 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   std::printf("\nAtlas-shaped QP, %d steps, µs per solve (solver call | whole Problem::solve)\n", kSteps);
-  std::printf("| case | solver min | median | p99 | solve() min | median | p99 | iterations median/max | active bounds median/max | max KKT |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| case | solver min | median | p99 | solve() min | median | p99 | solve() CPU min | median | p99 | iterations median/max | active bounds median/max | max KKT |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Row& r : g_rows) {
-    std::printf("| %s | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.0f/%.0f | %.0f/%.0f | %.1e |\n",
+    std::printf("| %s | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.0f/%.0f | %.0f/%.0f | %.1e |\n",
                 r.name.c_str(), r.solver_min, r.solver_median, r.solver_p99, r.total_min, r.total_median,
-                r.total_p99, r.iterations_median, r.iterations_max, r.active_median, r.active_max, r.kkt);
+                r.total_p99, r.cpu_min, r.cpu_median, r.cpu_p99, r.iterations_median, r.iterations_max,
+                r.active_median, r.active_max, r.kkt);
   }
   return 0;
 }
