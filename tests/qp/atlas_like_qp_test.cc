@@ -41,10 +41,13 @@ TEST(AtlasLikeQp, AllConfigurationsAgreeAndCertifyOverManySteps) {
     }
   }
   int steps_with_active_bounds = 0;
+  std::vector<long> iterations(qps.size(), 0);
   for (int step = 0; step < 300; ++step) {
     model.step();
-    for (auto& qp : qps) {
+    for (std::size_t k = 0; k < qps.size(); ++k) {
+      auto& qp = qps[k];
       qp.problem.solve();
+      iterations[k] += qp.problem.iterations();
       ASSERT_EQ(qp.problem.status(), QpStatus::kOptimal) << "step " << step << ": " << qp.problem.message();
       // The benchmark's acceptance level; the data reach 1e4 (m² in H), so this is ~1e-13
       // relative.
@@ -60,6 +63,10 @@ TEST(AtlasLikeQp, AllConfigurationsAgreeAndCertifyOverManySteps) {
     if ((y.array() != 0.0).any()) ++steps_with_active_bounds;
   }
   EXPECT_GT(steps_with_active_bounds, 10);  // the friction-cone bounds do matter
+  // The hot start must pay off: from the previous active set, the drifting problem needs
+  // (far) fewer active-set changes than from scratch (order: cold, warm per presolve mode).
+  EXPECT_LT(4 * iterations[1], iterations[0]);
+  EXPECT_LT(4 * iterations[3], iterations[2]);
 }
 
 TEST(AtlasLikeQp, WarmPresolvedResolveAllocatesNothing) {

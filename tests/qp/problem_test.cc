@@ -232,6 +232,46 @@ TEST(Problem, BuildErrorsSayWhatIsWrong) {
   EXPECT_THROW(Problem(std::move(empty)), Error);
 }
 
+// Another backend plugs in through QpSolver: here a wrapper that counts its calls and
+// delegates, standing in for e.g. an OSQP adapter.
+class CountingSolver final : public QpSolver {
+ public:
+  void reserve(int n, int me, int mi) override {
+    reserved_n = n;
+    inner_.reserve(n, me, mi);
+  }
+  QpStatus solve(const DenseQp& qp, QpSolution& solution) override {
+    ++calls;
+    return inner_.solve(qp, solution);
+  }
+  void forget_warm_start() override { inner_.forget_warm_start(); }
+  std::string_view name() const override { return "counting"; }
+  int calls = 0, reserved_n = -1;
+
+ private:
+  GoldfarbIdnaniSolver inner_;
+};
+
+TEST(Problem, AcceptsAnotherSolverBackend) {
+  ProblemBuilder b;
+  Variable x = b.add_variables(3);
+  b.minimize(squared_norm(x - Eigen::VectorXd::Constant(3, 2.0)));
+  b.add_constraint(x(0) == 1.0);  // presolved: the backend sees 2 variables
+  b.add_constraint(x <= 1.5);
+  Problem problem(std::move(b));
+  auto backend = std::make_unique<CountingSolver>();
+  CountingSolver* counting = backend.get();
+  problem.set_solver(std::move(backend));
+  EXPECT_EQ(counting->reserved_n, 2);
+  problem.solve();
+  problem.solve();
+  ASSERT_EQ(problem.status(), QpStatus::kOptimal) << problem.message();
+  EXPECT_EQ(counting->calls, 2);
+  EXPECT_EQ(problem.solver().name(), "counting");
+  EXPECT_NEAR(problem.value(x)[0], 1.0, 1e-15);
+  EXPECT_NEAR(problem.value(x)[2], 1.5, 1e-15);
+}
+
 TEST(Problem, ResolveAllocatesNothing) {
   DenseQp data = testing::random_qp({30, 4, 20}, 23);
   const Eigen::MatrixXd l_t = data.hessian.llt().matrixL().transpose();
