@@ -216,6 +216,27 @@ TEST(Problem, InfeasibleModelsGiveNaNAndAMessage) {
   EXPECT_NEAR(problem.value(x)[0], 0.5, 1e-15);
 }
 
+// A variable fixed twice: the second row stays in the solver's problem (as an all-zero row
+// after substitution) and is checked for consistency there.
+TEST(Problem, VariableFixedTwice) {
+  double second = 1.0;
+  ProblemBuilder b;
+  Variable x = b.add_variables(2);
+  auto p = b.add_scalar_parameter([&] { return second; });
+  b.minimize(squared_norm(x));
+  b.add_constraint(x(0) == 1.0);
+  b.add_constraint(x(0) == p);
+  Problem problem(std::move(b));
+  EXPECT_EQ(problem.num_fixed_variables(), 1);
+  problem.solve();
+  ASSERT_EQ(problem.status(), QpStatus::kOptimal) << problem.message();
+  EXPECT_EQ(problem.value(x)[0], 1.0);
+  EXPECT_LE(kkt_residuals(problem.qp(), problem.solution()).max(), 1e-14);
+  second = 2.0;
+  problem.solve();
+  EXPECT_EQ(problem.status(), QpStatus::kInfeasible) << problem.message();
+}
+
 TEST(Problem, BuildErrorsSayWhatIsWrong) {
   ProblemBuilder b;
   Variable x = b.add_variables(3);
