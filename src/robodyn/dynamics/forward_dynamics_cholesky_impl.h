@@ -12,9 +12,11 @@ void forward_dynamics_cholesky(MechanismState<T>& state, DynamicsResult<T>& resu
   const Mechanism& m = state.mechanism();
   mass_matrix_and_bias(state, result, external);
   result.factor = result.mass_matrix;
-  tree_ltdl_factor(result.factor, m.dof_parent());
+  const int* ancestors = m.dof_ancestors().data();
+  const int* offsets = m.dof_ancestor_offsets().data();
+  tree_ltdl_factor(result.factor, ancestors, offsets);
   result.vdot = tau - result.bias;
-  tree_ltdl_solve(result.factor, m.dof_parent(), result.vdot.data());
+  tree_ltdl_solve(result.factor, ancestors, offsets, result.vdot.data());
 }
 
 }  // namespace robodyn

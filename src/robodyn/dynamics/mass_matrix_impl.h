@@ -12,7 +12,8 @@ void mass_matrix(MechanismState<T>& state, MatX<T>& M) {
   assert(M.rows() == nv && M.cols() == nv);
   const SpatialInertia<T>* composite = state.composite_inertias().data();
   const Mat6X<T>& S = state.S_W();
-  const int* dof_parent = m.dof_parent().data();
+  const int* ancestors = m.dof_ancestors().data();
+  const int* offsets = m.dof_ancestor_offsets().data();
   const BodyId* dof_body = m.dof_body().data();
   M.setZero();
   for (int k = 0; k < nv; ++k) {
@@ -21,7 +22,8 @@ void mass_matrix(MechanismState<T>& state, MatX<T>& M) {
     Vec6<T> F;
     F.template head<3>() = Ic.I * w + Ic.h.cross(v);
     F.template tail<3>() = Ic.mass * v - Ic.h.cross(w);
-    for (int i = k; i >= 0; i = dof_parent[i]) {
+    for (const int* p = ancestors + offsets[k]; p < ancestors + offsets[k + 1]; ++p) {
+      const int i = *p;
       const T Mik = S.col(i).dot(F);
       M(i, k) = Mik;
       M(k, i) = Mik;

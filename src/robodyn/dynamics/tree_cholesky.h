@@ -4,39 +4,53 @@
 // Reference: Featherstone, "Efficient factorization of the joint-space inertia matrix for
 // branched kinematic trees", IJRR 24(6), 2005 (the LTDL algorithm and its back-substitution);
 // also "Rigid Body Dynamics Algorithms" (2008), §6.5, Tables 6.3 and 6.4.
+//
+// Storage: H is n × n column-major; the factor lives in its upper triangle and diagonal:
+// H(k, k) = D_k and H(i, k) = L_ki for each strict ancestor i of k (M = Lᵀ D L, L unit
+// lower), so the entries of one coordinate's path sit in one column. The ancestor lists
+// (Mechanism::dof_ancestors, k first) replace pointer chasing through parent indices.
 #pragma once
-
-#include <vector>
 
 #include "robodyn/spatial/types.h"
 
 namespace robodyn {
 
-/// In place: H (a copy of M, lower and upper parts as given) becomes the factor: H(k,k) = D_k
-/// and H(k,i) = L_ki for each strict ancestor i of k (M = Lᵀ D L, L unit lower).
-/// `parent[k]` is the previous coordinate on k's path to the root, −1 at the root.
+/// In place: H (a copy of the symmetric M) becomes the factor described above.
 template <typename T>
-void tree_ltdl_factor(MatX<T>& H, const std::vector<int>& parent) {
+void tree_ltdl_factor(MatX<T>& H, const int* ancestors, const int* offsets) {
   const int n = static_cast<int>(H.rows());
+  T* h = H.data();
   for (int k = n - 1; k >= 0; --k) {
-    const T inv_dk = T(1) / H(k, k);
-    for (int i = parent[k]; i >= 0; i = parent[i]) {
-      const T a = H(k, i) * inv_dk;
-      for (int j = i; j >= 0; j = parent[j]) H(i, j) -= a * H(k, j);
-      H(k, i) = a;
+    T* col_k = h + static_cast<std::ptrdiff_t>(k) * n;
+    const T inv_dk = T(1) / col_k[k];
+    const int* end = ancestors + offsets[k + 1];
+    for (const int* p = ancestors + offsets[k] + 1; p < end; ++p) {
+      const int i = *p;
+      const T a = col_k[i] * inv_dk;
+      T* col_i = h + static_cast<std::ptrdiff_t>(i) * n;
+      for (const int* q = p; q < end; ++q) col_i[*q] -= a * col_k[*q];  // ancestors of i = the rest of k's list
+      col_k[i] = a;
     }
   }
 }
 
 /// In place: x ← M⁻¹ x with the factor from tree_ltdl_factor.
 template <typename T>
-void tree_ltdl_solve(const MatX<T>& H, const std::vector<int>& parent, T* x) {
+void tree_ltdl_solve(const MatX<T>& H, const int* ancestors, const int* offsets, T* x) {
   const int n = static_cast<int>(H.rows());
-  for (int i = n - 1; i >= 0; --i)  // Lᵀ y = b
-    for (int j = parent[i]; j >= 0; j = parent[j]) x[j] -= H(i, j) * x[i];
-  for (int i = 0; i < n; ++i) x[i] /= H(i, i);  // D z = y
-  for (int i = 0; i < n; ++i)  // L x = z
-    for (int j = parent[i]; j >= 0; j = parent[j]) x[i] -= H(i, j) * x[j];
+  const T* h = H.data();
+  for (int i = n - 1; i >= 0; --i) {  // Lᵀ y = b
+    const T* col_i = h + static_cast<std::ptrdiff_t>(i) * n;
+    const T xi = x[i];
+    for (const int* p = ancestors + offsets[i] + 1; p < ancestors + offsets[i + 1]; ++p) x[*p] -= col_i[*p] * xi;
+  }
+  for (int i = 0; i < n; ++i) x[i] /= h[static_cast<std::ptrdiff_t>(i) * n + i];  // D z = y
+  for (int i = 0; i < n; ++i) {  // L x = z
+    const T* col_i = h + static_cast<std::ptrdiff_t>(i) * n;
+    T xi = x[i];
+    for (const int* p = ancestors + offsets[i] + 1; p < ancestors + offsets[i + 1]; ++p) xi -= col_i[*p] * x[*p];
+    x[i] = xi;
+  }
 }
 
 }  // namespace robodyn

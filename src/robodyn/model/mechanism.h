@@ -54,6 +54,10 @@ class Mechanism {
   /// sparsity pattern of the mass matrix (Featherstone 2005).
   const std::vector<int>& dof_parent() const { return dof_parent_; }
   const std::vector<BodyId>& dof_body() const { return dof_body_; }
+  /// The same paths as flat lists: coordinate k's ancestors, k first, are
+  /// dof_ancestors()[dof_ancestor_offsets()[k] .. dof_ancestor_offsets()[k + 1]).
+  const std::vector<int>& dof_ancestors() const { return dof_ancestors_; }
+  const std::vector<int>& dof_ancestor_offsets() const { return dof_ancestor_offsets_; }
   /// Per body (index = BodyId, entry 0 unused): first velocity / position coordinate and
   /// the number of velocity coordinates of the body's tree joint — flat arrays for the
   /// inner loops of the algorithms.
@@ -87,6 +91,7 @@ class Mechanism {
   std::vector<int> dof_parent_;
   std::vector<BodyId> dof_body_;
   std::vector<int> body_v_index_, body_q_index_, body_nv_;
+  std::vector<int> dof_ancestors_, dof_ancestor_offsets_;
   std::vector<JointId> by_type_[6];
   std::vector<std::string> warnings_;
 };

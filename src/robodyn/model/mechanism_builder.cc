@@ -260,6 +260,12 @@ Mechanism MechanismBuilder::build(const BuildOptions& options) const {
     }
   }
 
+  m.dof_ancestor_offsets_.push_back(0);
+  for (int k = 0; k < m.nv_; ++k) {
+    for (int i = k; i >= 0; i = m.dof_parent_[i]) m.dof_ancestors_.push_back(i);
+    m.dof_ancestor_offsets_.push_back(static_cast<int>(m.dof_ancestors_.size()));
+  }
+
   // --- frames: body frames, merged links, user frames; then geometry.
   for (const Body& b : m.bodies_) m.frames_.push_back(Frame{b.name, static_cast<int>(&b - m.bodies_.data()), {}});
   for (int b : order)
