@@ -27,7 +27,7 @@ int main() {
 
   // Binds 127.0.0.1 on the first free port from 7000 up.
   viz::Visualizer vis;
-  std::cout << "open " << vis.url() << " in a browser\n";
+  std::cout << "open " << vis.url() << " in a browser" << std::endl;
 
   // Primitives: sizes in metres in the node's z-up frame, colours as RGBA in [0, 1].
   vis.set_object("/demo/table", viz::Box{{1.2, 0.8, 0.05}}, {.color = {0.55, 0.4, 0.25, 1}});

@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "robodyn/common/error.h"
+#include "robodyn/model/urdf_mechanism.h"
+#include "robodyn/viz/mechanism_visualizer.h"
 #include "robodyn/viz/visualizer.h"
 
 namespace viz = robodyn::viz;
@@ -118,6 +120,24 @@ void run(viz::Visualizer& v, const std::string& line) {
       }
     std::cout << "ok " << n << ' ' << v.scene_bytes() << std::endl;
     return;
+  } else if (cmd == "atlas_robot") {  // Atlas from its URDF, nominal pose, OBJ meshes
+    robodyn::UrdfMechanismOptions options;
+    options.floating = true;
+    static const auto atlas =
+        robodyn::mechanism_from_urdf(std::string(ROBODYN_MODELS_DIR) + "/atlas/atlas.urdf", options);
+    static std::unique_ptr<viz::MechanismVisualizer> mv;
+    mv = std::make_unique<viz::MechanismVisualizer>(atlas, v, "/atlas");
+    std::cout << "ok " << mv->visuals_shown() << ' ' << mv->warnings().size() << std::endl;
+    return;
+  } else if (cmd == "delete") {
+    std::string path;
+    in >> path;
+    v.remove(path);
+  } else if (cmd == "look") {  // camera target and position, z-up world
+    double tx, ty, tz, px, py, pz;
+    in >> tx >> ty >> tz >> px >> py >> pz;
+    v.set_camera_target({tx, ty, tz});
+    v.set_camera_position({px, py, pz});
   } else if (cmd == "drop") {  // the server side of browser 0's connection fails
     v.disconnect_browser_for_testing(0);
   } else if (cmd == "browsers") {

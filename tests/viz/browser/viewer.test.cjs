@@ -89,6 +89,36 @@ async function census(page, png) {
   }, png.toString('base64'));
 }
 
+// Pixels whose colour differs by more than 40 (of 255) in some channel between two PNGs.
+async function changedPixels(page, pngA, pngB) {
+  return page.evaluate(async ([a, b]) => {
+    const load = async (b64) => {
+      const img = new Image();
+      img.src = `data:image/png;base64,${b64}`;
+      await img.decode();
+      const c = document.createElement('canvas');
+      c.width = img.width;
+      c.height = img.height;
+      const ctx = c.getContext('2d');
+      ctx.drawImage(img, 0, 0);
+      return ctx.getImageData(0, 0, c.width, c.height).data;
+    };
+    const [da, db] = [await load(a), await load(b)];
+    let n = 0;
+    for (let i = 0; i < da.length; i += 4) {
+      if (Math.abs(da[i] - db[i]) > 40 || Math.abs(da[i + 1] - db[i + 1]) > 40 || Math.abs(da[i + 2] - db[i + 2]) > 40) n += 1;
+    }
+    return n;
+  }, [pngA.toString('base64'), pngB.toString('base64')]);
+}
+
+async function sceneOnly(page) {
+  await page.evaluate(() => { document.querySelector('.robodyn-panel').style.visibility = 'hidden'; });
+  const png = await page.screenshot();
+  await page.evaluate(() => { document.querySelector('.robodyn-panel').style.visibility = ''; });
+  return png;
+}
+
 // Waits until the page has drawn a frame after everything the server sent (sync = echo).
 async function settle(page) {
   await fixture.run('sync');
@@ -234,6 +264,31 @@ test('a browser whose connection drops reconnects and gets the scene again', asy
   const n = await shot(page, 'after_reconnect');
   assert.ok(n.red > 2000, `red pixels after reconnect: ${n.red}`);
   await fixture.run('transform 0 0 0');
+  await page.close();
+});
+
+test('Atlas from its URDF shows up with its meshes, and goes away when deleted', async () => {
+  const page = await openPage(url);
+  await fixture.run('delete /test');
+  await fixture.run('look 0 0 -0.2 2.6 1.0 0.2');
+  await settle(page);
+  const empty = await sceneOnly(page);
+  const [visuals, warnings] = await fixture.run('atlas_robot');
+  assert.ok(Number(visuals) >= 30, `Atlas visuals shown: ${visuals}`);
+  assert.equal(Number(warnings), 0);
+  await settle(page);
+  await page.screenshot({ path: path.join(SHOTS, 'atlas.png') });
+  const robot = await sceneOnly(page);
+  // Atlas is about 1.8 m tall at 2.8 m: it covers a tall strip of the 640 × 480 view. 5000
+  // changed pixels is a fraction of that and far above antialiasing noise (a few hundred).
+  const changed = await changedPixels(page, empty, robot);
+  assert.ok(changed > 5000, `pixels changed by the robot: ${changed}`);
+  assert.deepEqual(await page.evaluate(() => window.robodyn_viewer.errors), []);
+  await fixture.run('delete /atlas');
+  await settle(page);
+  const gone = await changedPixels(page, empty, await sceneOnly(page));
+  assert.ok(gone < 200, `pixels still changed after deleting the robot: ${gone}`);
+  await fixture.run('camera');
   await page.close();
 });
 

@@ -33,14 +33,16 @@ function colladaScene(text, manager) {
   return scene;
 }
 
+const IDENTITY = new THREE.Matrix4();
+
 // All meshes of a parsed file merged into one geometry, in the file's frame.
 function mergedGeometry(object) {
   object.updateMatrixWorld(true);
   const parts = [];
   object.traverse((child) => {
     if (!child.isMesh) return;
-    let g = child.geometry.clone();
-    g.applyMatrix4(child.matrixWorld);
+    let g = child.geometry;  // freshly parsed: ours to change
+    if (!child.matrixWorld.equals(IDENTITY)) g.applyMatrix4(child.matrixWorld);
     if (g.index) g = g.toNonIndexed();
     for (const name of Object.keys(g.attributes)) {
       if (name !== 'position' && name !== 'normal') g.deleteAttribute(name);

@@ -59,16 +59,24 @@ export class Panel {
     this.status.className = `robodyn-status-${status}`;
   }
 
-  // Rebuilding the list is cheap but not free: at most a few times a second.
+  // Rebuilding the list costs time proportional to the scene: at most 5 times a second, and
+  // spending at most ~5% of the time on it while a big scene streams in.
   scheduleTree() {
     if (this.treeTimer) return;
-    this.treeTimer = setTimeout(() => { this.treeTimer = null; this.rebuildTree(); }, 200);
+    const delay = Math.max(200, 20 * (this.rebuildMs || 0));
+    this.treeTimer = setTimeout(() => {
+      this.treeTimer = null;
+      const t0 = performance.now();
+      this.rebuildTree();
+      this.rebuildMs = performance.now() - t0;
+    }, delay);
   }
 
   rebuildTree() {
-    // Nodes with children fold (<details>); the viewer's own furniture starts folded.
+    // Nodes with children fold (<details>); the top level starts open, except the viewer's
+    // own furniture, and the user's choices are kept across rebuilds.
     const folded = new Set(['Lights', 'Cameras', 'Background']);
-    const list = (node) => {
+    const list = (node, depth) => {
       const ul = el('ul');
       for (const child of node.children.values()) {
         if (child.name === '<object>') continue;
@@ -80,8 +88,8 @@ export class Panel {
         if (hasChildren) {
           const key = child.path();
           const open = this.openState.has(key) ? this.openState.get(key)
-            : !(node === this.viewer.tree.root && folded.has(child.name));
-          const details = el('details', { open }, el('summary', {}, label), list(child));
+            : depth === 0 && !folded.has(child.name);  // top level open, deeper folded
+          const details = el('details', { open }, el('summary', {}, label), list(child, depth + 1));
           details.addEventListener('toggle', () => this.openState.set(key, details.open));
           ul.append(el('li', {}, details));
         } else {
@@ -90,7 +98,7 @@ export class Panel {
       }
       return ul;
     };
-    this.treeBox.replaceChildren(list(this.viewer.tree.root));
+    this.treeBox.replaceChildren(list(this.viewer.tree.root, 0));
   }
 
   updateAnimation() {
