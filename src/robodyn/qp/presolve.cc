@@ -29,7 +29,21 @@ FixedVariablePresolve::FixedVariablePresolve(int n, int me, int mi, std::vector<
   for (int i = 0; i < me; ++i) {
     if (!fixing_row[i]) kept_rows_.push_back(i);
   }
+  free_ranges_ = ranges_of(free_);
+  kept_row_ranges_ = ranges_of(kept_rows_);
   fixed_value_.setZero(int(fixings_.size()));
+}
+
+std::vector<FixedVariablePresolve::Range> FixedVariablePresolve::ranges_of(const std::vector<int>& kept) {
+  std::vector<Range> ranges;
+  for (int k = 0; k < int(kept.size()); ++k) {
+    if (!ranges.empty() && ranges.back().full + ranges.back().size == kept[k]) {
+      ++ranges.back().size;
+    } else {
+      ranges.push_back({kept[k], k, 1});
+    }
+  }
+  return ranges;
 }
 
 QpStatus FixedVariablePresolve::reduce(const DenseQp& full, DenseQp& reduced,
@@ -57,30 +71,32 @@ QpStatus FixedVariablePresolve::reduce(const DenseQp& full, DenseQp& reduced,
     }
     fixed_value_[k] = x;
   }
-  // Plain index loops: Eigen's indexed views copy a std::vector of indices (an allocation).
-  const int nr = reduced_variables();
-  for (int c = 0; c < nr; ++c) {
-    const int jc = free_[c];
-    for (int r = 0; r < nr; ++r) reduced.hessian(r, c) = full.hessian(free_[r], jc);
-    reduced.linear[c] = full.linear[jc];
-    reduced.var_lower[c] = full.var_lower[jc];
-    reduced.var_upper[c] = full.var_upper[jc];
+  // Block copies over the runs of kept indices (Eigen's indexed views would copy the
+  // std::vector of indices, an allocation; runs also vectorize).
+  for (const Range& c : free_ranges_) {
+    for (const Range& r : free_ranges_) {
+      reduced.hessian.block(r.reduced, c.reduced, r.size, c.size) = full.hessian.block(r.full, c.full, r.size, c.size);
+    }
+    reduced.linear.segment(c.reduced, c.size) = full.linear.segment(c.full, c.size);
+    reduced.var_lower.segment(c.reduced, c.size) = full.var_lower.segment(c.full, c.size);
+    reduced.var_upper.segment(c.reduced, c.size) = full.var_upper.segment(c.full, c.size);
+    reduced.ineq_matrix.middleCols(c.reduced, c.size) = full.ineq_matrix.middleCols(c.full, c.size);
+    for (const Range& r : kept_row_ranges_) {
+      reduced.eq_matrix.block(r.reduced, c.reduced, r.size, c.size) = full.eq_matrix.block(r.full, c.full, r.size, c.size);
+    }
   }
-  for (int r = 0; r < mer; ++r) {
-    const int i = kept_rows_[r];
-    for (int c = 0; c < nr; ++c) reduced.eq_matrix(r, c) = full.eq_matrix(i, free_[c]);
-    reduced.eq_rhs[r] = full.eq_rhs[i];
-  }
-  for (int r = 0; r < mi_; ++r) {
-    for (int c = 0; c < nr; ++c) reduced.ineq_matrix(r, c) = full.ineq_matrix(r, free_[c]);
-  }
+  for (const Range& r : kept_row_ranges_) reduced.eq_rhs.segment(r.reduced, r.size) = full.eq_rhs.segment(r.full, r.size);
   reduced.ineq_lower = full.ineq_lower;
   reduced.ineq_upper = full.ineq_upper;
   for (std::size_t k = 0; k < fixings_.size(); ++k) {
     const int j = fixings_[k].variable;
     const double x = fixed_value_[k];
-    for (int c = 0; c < nr; ++c) reduced.linear[c] += x * full.hessian(free_[c], j);
-    for (int r = 0; r < mer; ++r) reduced.eq_rhs[r] -= x * full.eq_matrix(kept_rows_[r], j);
+    for (const Range& c : free_ranges_) {
+      reduced.linear.segment(c.reduced, c.size) += x * full.hessian.col(j).segment(c.full, c.size);
+    }
+    for (const Range& r : kept_row_ranges_) {
+      reduced.eq_rhs.segment(r.reduced, r.size) -= x * full.eq_matrix.col(j).segment(r.full, r.size);
+    }
     reduced.ineq_lower -= x * full.ineq_matrix.col(j);
     reduced.ineq_upper -= x * full.ineq_matrix.col(j);
   }
@@ -93,12 +109,14 @@ void FixedVariablePresolve::expand(const DenseQp& full, const QpSolution& reduce
     out.resize(n_, me_, mi_);
   }
   out.var_dual.setZero();
-  for (std::size_t c = 0; c < free_.size(); ++c) {
-    out.x[free_[c]] = reduced.x[c];
-    out.var_dual[free_[c]] = reduced.var_dual[c];
+  for (const Range& c : free_ranges_) {
+    out.x.segment(c.full, c.size) = reduced.x.segment(c.reduced, c.size);
+    out.var_dual.segment(c.full, c.size) = reduced.var_dual.segment(c.reduced, c.size);
   }
   out.eq_dual.setZero();
-  for (std::size_t r = 0; r < kept_rows_.size(); ++r) out.eq_dual[kept_rows_[r]] = reduced.eq_dual[r];
+  for (const Range& r : kept_row_ranges_) {
+    out.eq_dual.segment(r.full, r.size) = reduced.eq_dual.segment(r.reduced, r.size);
+  }
   out.ineq_dual = reduced.ineq_dual;
   for (std::size_t k = 0; k < fixings_.size(); ++k) out.x[fixings_[k].variable] = fixed_value_[k];
   // Row j of H x + g + A_eqᵀ y_eq + Aᵀ y_A + α y_fix = 0 gives the fixing row's dual.

@@ -42,10 +42,16 @@ class FixedVariablePresolve {
   void expand(const DenseQp& full, const QpSolution& reduced, QpSolution& out) const;
 
  private:
+  struct Range {  // kept indices [full, full + size) ↔ reduced [reduced, reduced + size)
+    int full, reduced, size;
+  };
+  static std::vector<Range> ranges_of(const std::vector<int>& kept);
+
   int n_ = 0, me_ = 0, mi_ = 0;
   std::vector<Fixing> fixings_;
   std::vector<int> free_;       // variables kept, in order
   std::vector<int> kept_rows_;  // equality rows kept, in order
+  std::vector<Range> free_ranges_, kept_row_ranges_;  // the same as runs
   Eigen::VectorXd fixed_value_;  // x_j per fixing
 };
 
