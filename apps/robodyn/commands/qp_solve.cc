@@ -70,6 +70,9 @@ void run_qp_solve(const QpSolveOptions& o) {
               int((qp.var_lower.array() > -1e300).count() + (qp.var_upper.array() < 1e300).count()));
   std::printf("status:      %s\n", std::string(to_string(solution.status)).c_str());
   if (!optimal) std::printf("message:     %s\n", solution.message().data());
+  if (solution.status == QpStatus::kNotConvex) {
+    std::printf("hint:        a positive semi-definite problem solves with --regularization 1e-9\n");
+  }
   std::printf("objective:   %.12g\n", objective);
   std::printf("iterations:  %d\n", solution.iterations);
   std::printf("solve time:  %.1f us (median of %d cold solves)\n", us, o.repeat);
