@@ -129,3 +129,49 @@ TEST(Lookup, UnknownNamesListClosest) {
 
 }  // namespace
 }  // namespace robodyn
+
+namespace robodyn {
+namespace {
+
+TEST(AtlasModel, MergedAndUnmergedFixedJointsGiveTheSameDynamics) {
+  // Fixed joints carry no coordinates, so both mechanisms share q and v; merging must not
+  // change M or c (1e-10: O(100) entries, sums reordered by the merge).
+  const std::string path = kModels + "/atlas/atlas.urdf";
+  const Mechanism merged = mechanism_from_urdf(path, {.floating = true});
+  const Mechanism kept = mechanism_from_urdf(path, {.floating = true, .merge_fixed_joints = false});
+  ASSERT_EQ(merged.nv(), kept.nv());
+  ASSERT_EQ(merged.v_names(), kept.v_names());
+  MechanismState<double> a(merged), b(kept);
+  DynamicsResult<double> ra(merged), rb(kept);
+  std::mt19937 rng(8);
+  set_random_state(a, rng);
+  b.set_q(a.q());
+  b.set_v(a.v());
+  mass_matrix_and_bias(a, ra);
+  mass_matrix_and_bias(b, rb);
+  EXPECT_LT((ra.mass_matrix - rb.mass_matrix).norm(), 1e-10);
+  EXPECT_LT((ra.bias - rb.bias).norm(), 1e-10);
+  forward_dynamics_aba(b, rb, ra.bias);
+  forward_dynamics_cholesky(a, ra, ra.bias);
+  EXPECT_LT((ra.vdot - rb.vdot).norm(), 1e-9);
+}
+
+TEST(MechanismStateStages, SettingQOrVNeverLeavesStaleCaches) {
+  const Mechanism atlas = mechanism_from_urdf(kModels + "/atlas/atlas.urdf", {.floating = true});
+  MechanismState<double> state(atlas);
+  const BodyId foot = atlas.find_body("l_foot");
+  const Vec3<double> p0 = state.X_WB(foot).p;
+  state.mutable_q()[6] += 0.25;  // raise the pelvis
+  EXPECT_NEAR(state.X_WB(foot).p.z() - p0.z(), 0.25, 1e-12);
+  EXPECT_NEAR(kinetic_energy(state), 0.0, 0.0);
+  state.mutable_v()[5] = 1.0;  // pelvis moving up at 1 m/s (body frame = world at identity)
+  EXPECT_NEAR(center_of_mass_velocity(state).z(), 1.0, 1e-12);
+  VecX<double> q = state.q();
+  q[6] = 0.0;
+  state.set_q(q);
+  EXPECT_NEAR(state.X_WB(foot).p.z(), p0.z() - 0.0, 1e-12);
+  EXPECT_THROW(state.set_q(VecX<double>::Zero(3)), Error);
+}
+
+}  // namespace
+}  // namespace robodyn
