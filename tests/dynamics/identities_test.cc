@@ -215,3 +215,52 @@ TEST(IdentitiesJacobian, JacobianTimesVIsRelativeTwistAndPointVelocity) {
 
 }  // namespace
 }  // namespace robodyn
+
+namespace robodyn {
+namespace {
+
+// Directional derivative along the motion: q(t) with q̇ from v (every joint type).
+MechanismState<Dual> moving_state(const Mechanism& mech, const MechanismState<double>& state) {
+  MechanismState<Dual> ds(mech);
+  VecX<double> qdot(mech.nq());
+  for (const Joint& j : mech.joints())
+    velocity_to_configuration_derivative(j, state.q().data() + j.q_index, state.v().data() + j.v_index,
+                                         qdot.data() + j.q_index);
+  VecX<Dual> q(mech.nq());
+  for (int i = 0; i < mech.nq(); ++i) q[i] = Dual(state.q()[i], qdot[i]);
+  ds.set_q(q);
+  ds.set_v(testing::to_dual(state.v()));
+  return ds;
+}
+
+TEST(IdentitiesAllJoints, GravityTermIsPotentialGradientAndCentroidalBiasIsADot) {
+  for (bool floating : {false, true}) {
+    const Mechanism mech = testing::mixed_tree(31, floating);
+    MechanismState<double> state(mech);
+    std::mt19937 rng(31);
+    set_random_state(state, rng);
+    MechanismState<Dual> ds = moving_state(mech, state);
+    // g(q)ᵀ v = d/dt V(q(t)): the gravity term is the potential's gradient in v-coordinates.
+    MechanismState<double> still(mech);
+    still.set_q(state.q());
+    DynamicsResult<double> r(mech);
+    VecX<double> g(mech.nv());
+    dynamics_bias(still, r, g);
+    EXPECT_NEAR(g.dot(state.v()), gravitational_potential_energy(ds).d, 1e-9);
+    // Ȧ_G v: the time derivative of A_G(q(t)) v at fixed v.
+    Mat6X<Dual> A;
+    centroidal_momentum_matrix(ds, A);
+    const Eigen::Matrix<Dual, 6, 1> h = A * testing::to_dual(state.v());
+    Vec6<double> hdot;
+    for (int i = 0; i < 6; ++i) hdot[i] = h[i].d;
+    EXPECT_LT((centroidal_momentum_rate_bias(state).vector() - hdot).norm(), 1e-8);
+    // And the world-origin version likewise.
+    momentum_matrix(ds, A);
+    const Eigen::Matrix<Dual, 6, 1> h0 = A * testing::to_dual(state.v());
+    for (int i = 0; i < 6; ++i) hdot[i] = h0[i].d;
+    EXPECT_LT((momentum_rate_bias(state).vector() - hdot).norm(), 1e-8);
+  }
+}
+
+}  // namespace
+}  // namespace robodyn
