@@ -16,6 +16,9 @@
 
 #include "atlas_like_qp.h"
 #include "robodyn/qp/kkt.h"
+#ifdef ROBODYN_QP_BENCH_IPOPT
+#include "ipopt_qp.h"
+#endif
 
 namespace {
 using namespace robodyn::qp;
@@ -67,6 +70,11 @@ struct Row {
   double cpu_min, cpu_median, cpu_p99;
 };
 std::vector<Row> g_rows;
+struct Peer {
+  bool ran = false;
+  double min, median, p99, vdot_error;
+  int steps;
+} g_peer;
 
 void atlas_qp(benchmark::State& state, const char* name, bool warm, bool presolve) {
   bench::AtlasLikeModel model(1);
@@ -129,6 +137,37 @@ BENCHMARK_CAPTURE(atlas_qp, warm_no_presolve, "warm_no_presolve", true, false)->
 BENCHMARK_CAPTURE(atlas_qp, cold_presolve, "cold_presolve", false, true)->Iterations(kSteps)->UseManualTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(atlas_qp, warm_presolve, "warm_presolve", true, true)->Iterations(kSteps)->UseManualTime()->Unit(benchmark::kMicrosecond);
 
+#ifdef ROBODYN_QP_BENCH_IPOPT
+// The peer: Ipopt (interior point, exact bounds, tol 1e-12) on the full QP of each step,
+// 1/10 of the steps (it is two orders of magnitude slower). The error column is the largest
+// |Δv̇| against robodyn's solution (ρ is not unique to 1e-6, see the Ipopt oracle test).
+void ipopt_peer(benchmark::State& state) {
+  bench::AtlasLikeModel model(1);
+  bench::AtlasLikeQp qp = bench::build_atlas_like_qp(model);
+  std::vector<double> us;
+  double worst_error = 0;
+  for (auto _ : state) {
+    model.step();
+    qp.problem.solve();
+    const auto start = Clock::now();
+    const auto nlp = testing::solve_with_ipopt(qp.problem.qp());
+    const double t = std::chrono::duration<double, std::micro>(Clock::now() - start).count();
+    state.SetIterationTime(t * 1e-6);
+    if (nlp->status != Ipopt::SUCCESS) {
+      state.SkipWithError("Ipopt did not converge");
+      return;
+    }
+    us.push_back(t);
+    worst_error = std::max(worst_error, (nlp->x.head(36) - qp.problem.value(qp.vdot)).lpNorm<Eigen::Infinity>());
+  }
+  const double median = percentile(us, 0.5);
+  state.counters["median_us"] = median;
+  state.counters["max_vdot_error"] = worst_error;
+  g_peer = {true, percentile(us, 0.0), median, percentile(us, 0.99), worst_error, int(us.size())};
+}
+BENCHMARK(ipopt_peer)->Iterations(std::max(1, kSteps / 10))->UseManualTime()->Unit(benchmark::kMicrosecond);
+#endif
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -144,6 +183,11 @@ int main(int argc, char** argv) {
                 r.name.c_str(), r.solver_min, r.solver_median, r.solver_p99, r.total_min, r.total_median,
                 r.total_p99, r.cpu_min, r.cpu_median, r.cpu_p99, r.iterations_median, r.iterations_max,
                 r.active_median, r.active_max, r.kkt);
+  }
+  if (g_peer.ran) {
+    std::printf("\nPeer: Ipopt on the full QP (84 variables), %d steps: min %.0f, median %.0f, p99 %.0f µs; "
+                "max |Δv̇| against robodyn %.1e\n",
+                g_peer.steps, g_peer.min, g_peer.median, g_peer.p99, g_peer.vdot_error);
   }
   return 0;
 }
