@@ -138,6 +138,25 @@ void run(viz::Visualizer& v, const std::string& line) {
     in >> tx >> ty >> tz >> px >> py >> pz;
     v.set_camera_target({tx, ty, tz});
     v.set_camera_position({px, py, pz});
+  } else if (cmd == "slider") {
+    std::string name;
+    double lo, hi, step, value;
+    in >> name >> lo >> hi >> step >> value;
+    v.add_slider(name, lo, hi, step, value);
+  } else if (cmd == "button") {
+    std::string name;
+    in >> name;
+    v.add_button(name);
+  } else if (cmd == "slider_value") {
+    std::string name;
+    in >> name;
+    std::cout << "ok " << v.slider_value(name) << std::endl;
+    return;
+  } else if (cmd == "clicks") {
+    std::string name;
+    in >> name;
+    std::cout << "ok " << v.button_clicks(name) << std::endl;
+    return;
   } else if (cmd == "drop") {  // the server side of browser 0's connection fails
     v.disconnect_browser_for_testing(0);
   } else if (cmd == "browsers") {

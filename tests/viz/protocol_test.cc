@@ -401,3 +401,25 @@ TEST(VizWebAssets, ResolveUnderRootRefusesEverythingOutside) {
   EXPECT_FALSE(viz::resolve_under_root(root, (base / "secret.txt").string()));
   fs::remove_all(base);
 }
+
+TEST(VizCommands, ControlsFollowMeshCatAndDrakeMessageShapes) {
+  const Value s = viz::set_slider_command("knee", -1, 2, 0.5, 0.0);
+  EXPECT_EQ(s.at("type").as_string(), "set_control");
+  EXPECT_EQ(s.at("callback").as_string(), "");  // nothing for a browser to evaluate
+  EXPECT_EQ(s.at("max").as_number(), 2.0);
+  EXPECT_NO_THROW(viz::validate_command(round_trip(s)));
+  EXPECT_FALSE(viz::set_button_command("go").find("value"));  // no value: a button
+  EXPECT_THROW(viz::set_slider_command("bad", 1, 0, 0.1, 0), robodyn::Error);
+  EXPECT_THROW(viz::set_slider_command("bad", 0, 1, 0, 0), robodyn::Error);
+  auto bytes = [](const Value& v) {
+    auto b = viz::encode(v);
+    return std::string(b.begin(), b.end());
+  };
+  EXPECT_EQ(viz::parse_browser_message(false, bytes(Value::map({{"type", "slider"}, {"name", "knee"}, {"value", 0.5}})))
+                .at("value")
+                .as_number(),
+            0.5);
+  EXPECT_NO_THROW(viz::parse_browser_message(false, bytes(Value::map({{"type", "button"}, {"name", "go"}}))));
+  EXPECT_THROW(viz::parse_browser_message(false, bytes(Value::map({{"type", "slider"}, {"name", "knee"}}))),
+               robodyn::Error);
+}

@@ -388,3 +388,62 @@ TEST(VizServer, SendValidatesRawCommands) {
   v.send(viz::set_property_command("/a", "material.opacity", 0.5));
   ASSERT_EQ(v.replay_messages().size(), 1u);
 }
+
+TEST(VizServer, SlidersAndButtonsRoundTripThroughBrowsers) {
+  LogSink log;
+  viz::VisualizerOptions o = quiet_options(log);
+  std::mutex m;
+  std::vector<std::pair<std::string, double>> events;
+  o.on_control = [&](std::string_view name, double value) {
+    std::lock_guard lock(m);
+    events.emplace_back(std::string(name), value);
+  };
+  viz::Visualizer v(o);
+  v.add_slider("knee", -1, 1, 0.1, 0.33);
+  EXPECT_DOUBLE_EQ(v.slider_value("knee"), 0.3);  // rounded to the step, as the page shows it
+  v.add_button("reset");
+  TestBrowser a(v.port()), b(v.port());
+  for (TestBrowser* browser : {&a, &b}) {  // controls are replayed after the (empty) scene
+    auto s = browser->read();
+    ASSERT_TRUE(s);
+    EXPECT_EQ(s->at("type").as_string(), "set_control");
+    EXPECT_EQ(s->at("name").as_string(), "knee");
+    ASSERT_TRUE(browser->read());  // the button
+  }
+  auto enc = [](const Value& c) {
+    auto bytes = viz::encode(c);
+    return std::string(bytes.begin(), bytes.end());
+  };
+  a.send_binary(enc(Value::map({{"type", "slider"}, {"name", "knee"}, {"value", 0.77}})));
+  // The other browser is told the new (snapped) value.
+  auto update = b.read();
+  ASSERT_TRUE(update);
+  EXPECT_EQ(update->at("type").as_string(), "set_control_value");
+  EXPECT_NEAR(update->at("value").as_number(), 0.8, 1e-12);  // 1e-12: -1 + 18 × 0.1 in doubles
+  EXPECT_NEAR(v.slider_value("knee"), 0.8, 1e-12);
+  a.send_binary(enc(Value::map({{"type", "slider"}, {"name", "knee"}, {"value", 99.0}})));
+  EXPECT_TRUE(eventually([&] { return v.slider_value("knee") == 1.0; }));  // clamped
+  a.send_binary(enc(Value::map({{"type", "button"}, {"name", "reset"}})));
+  b.send_binary(enc(Value::map({{"type", "button"}, {"name", "reset"}})));
+  EXPECT_TRUE(eventually([&] { return v.button_clicks("reset") == 2; }));
+  a.send_binary(enc(Value::map({{"type", "slider"}, {"name", "elbow"}, {"value", 0.1}})));
+  EXPECT_TRUE(eventually([&] { return log.count("slider 'elbow', which does not exist") == 1; }));
+  {
+    std::lock_guard lock(m);
+    ASSERT_EQ(events.size(), 4u);
+    EXPECT_EQ(events[0].first, "knee");
+    EXPECT_TRUE(std::isnan(events[2].second));  // a button click
+  }
+  // A browser that connects now sees the slider at its current value.
+  TestBrowser late(v.port());
+  auto s = late.read();
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->at("value").as_number(), 1.0);
+  v.remove_control("knee");
+  try {
+    v.slider_value("knee");
+    FAIL() << "removed slider still answers";
+  } catch (const robodyn::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("known: reset"), std::string::npos);
+  }
+}

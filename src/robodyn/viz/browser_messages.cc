@@ -137,7 +137,7 @@ Value parse_browser_message(bool text, std::string_view payload, std::size_t max
   }
   validate_command(v);
   const std::string& type = v.at("type").as_string();
-  if (type != "img" && type != "robodyn_echo")
+  if (type != "img" && type != "robodyn_echo" && type != "slider" && type != "button")
     throw Error("browser sent command '" + type + "', which only the server may send");
   return v;
 }

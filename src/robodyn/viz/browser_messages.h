@@ -1,6 +1,7 @@
 // Frames that browsers send to the server: the capture_image reply (a JSON text frame
 // {"type":"img","data":"data:image/png;base64,..."} from MeshCat's page, or the same map in
-// msgpack) and robodyn's echo reply {type:"robodyn_echo", id}.
+// msgpack), robodyn's echo reply {type:"robodyn_echo", id}, and control events
+// {type:"slider", name, value} and {type:"button", name} (Drake's names).
 #pragma once
 
 #include <cstdint>

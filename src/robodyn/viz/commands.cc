@@ -65,6 +65,29 @@ Value echo_command(std::uint64_t id) {
   return Value::map({{"type", "robodyn_echo"}, {"id", static_cast<std::int64_t>(id)}});
 }
 
+Value set_slider_command(std::string_view name, double min, double max, double step, double value) {
+  if (name.empty()) throw Error("slider: empty name");
+  if (!(min < max) || !(step > 0))
+    throw Error("slider '" + std::string(name) + "': need min < max and step > 0, got min " + std::to_string(min) +
+                ", max " + std::to_string(max) + ", step " + std::to_string(step));
+  return Value::map({{"type", "set_control"}, {"name", std::string(name)}, {"callback", ""},
+                     {"value", value}, {"min", min}, {"max", max}, {"step", step}});
+}
+
+Value set_button_command(std::string_view name) {
+  if (name.empty()) throw Error("button: empty name");
+  return Value::map({{"type", "set_control"}, {"name", std::string(name)}, {"callback", ""}});
+}
+
+Value set_control_value_command(std::string_view name, double value) {
+  return Value::map({{"type", "set_control_value"}, {"name", std::string(name)}, {"value", value},
+                     {"invoke_callback", false}});
+}
+
+Value delete_control_command(std::string_view name) {
+  return Value::map({{"type", "delete_control"}, {"name", std::string(name)}});
+}
+
 namespace {
 struct Sink {
   std::vector<std::uint8_t>& out;
@@ -170,6 +193,12 @@ void validate_command(const Value& c) {
     if (!v || !v->is_int()) bad(type, "'id' must be an integer");
   } else if (type == "img") {
     need_string(c, type, "data");
+  } else if (type == "set_control" || type == "delete_control" || type == "button") {
+    need_string(c, type, "name");
+  } else if (type == "set_control_value" || type == "slider") {
+    need_string(c, type, "name");
+    const Value* v = c.find("value");
+    if (!v || !v->is_number()) bad(type, "'value' must be a number");
   } else {
     throw Error("command: unknown type '" + type + "'");
   }

@@ -35,6 +35,17 @@ Value capture_image_command(int xres, int yres);
 /// handled every earlier command (a protocol extension; MeshCat's page ignores it).
 Value echo_command(std::uint64_t id);
 
+/// {type: set_control, name, callback: "", value, min, max, step}: a slider in the page's
+/// panel. robodyn's client never evaluates `callback`; it reports changes itself as
+/// {type: slider, name, value}.
+Value set_slider_command(std::string_view name, double min, double max, double step, double value);
+/// {type: set_control, name, callback: ""}: a button; clicks come back as {type: button, name}.
+Value set_button_command(std::string_view name);
+/// {type: set_control_value, name, value, invoke_callback: false}.
+Value set_control_value_command(std::string_view name, double value);
+/// {type: delete_control, name}.
+Value delete_control_command(std::string_view name);
+
 /// z-up world → three.js y-up: (x, y, z) ↦ (x, z, −y).
 Eigen::Vector3d to_y_up(const Eigen::Vector3d& p_W);
 

@@ -1,6 +1,8 @@
 // Visualizer: scene tree + WebServer + the routes and browser replies.
 #include "robodyn/viz/visualizer.h"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 
@@ -39,7 +41,12 @@ Visualizer::Visualizer(VisualizerOptions options) : options_(std::move(options))
       open_sessions_.insert(session);
     }
     std::lock_guard lock(tree_mutex_);
-    return tree_.replay();
+    auto messages = tree_.replay();
+    std::vector<const Control*> controls;
+    for (const auto& [name, c] : controls_) controls.push_back(&c);
+    std::sort(controls.begin(), controls.end(), [](auto* a, auto* b) { return a->order < b->order; });
+    for (const Control* c : controls) messages.push_back(c->message);
+    return messages;
   };
   h.message = [this](std::uint64_t s, bool text, std::string_view payload) { on_browser_message(s, text, payload); };
   h.closed = [this](std::uint64_t s) { on_browser_closed(s); };
@@ -78,8 +85,10 @@ void Visualizer::publish_encoded(std::string_view type, std::string_view path, s
 void Visualizer::publish(const Value& command) {
   validate_command(command);
   const std::string& type = command.at("type").as_string();
-  if (type == "capture_image" || type == "robodyn_echo" || type == "img")
-    throw Error("Visualizer::send: '" + type + "' is not a scene command (use capture_image/sync)");
+  if (type == "capture_image" || type == "robodyn_echo" || type == "img" || type == "slider" ||
+      type == "button" || type == "set_control" || type == "set_control_value" || type == "delete_control")
+    throw Error("Visualizer::send: '" + type +
+                "' is not a scene command (use capture_image, sync or the control functions)");
   const Value* path = command.find("path");
   const Value* property = command.find("property");
   publish_encoded(type, path && path->is_string() ? normalize_path(path->as_string()) : "",
@@ -110,6 +119,127 @@ void Visualizer::set_camera_position(const Eigen::Vector3d& p_WC) {
   const Eigen::Vector3d y = to_y_up(p_WC);
   publish(set_property_command("/Cameras/default/rotated/<object>", "position",
                                Value::numbers(std::span<const double>(y.data(), 3))));
+}
+
+// ---- controls ------------------------------------------------------------------------------
+
+const Visualizer::Control& Visualizer::control(std::string_view name) const {
+  auto it = controls_.find(name);
+  if (it != controls_.end()) return it->second;
+  std::string known;
+  for (const auto& [n, c] : controls_) known += (known.empty() ? "" : ", ") + n;
+  throw Error("Visualizer: no control named '" + std::string(name) + "' (known: " + (known.empty() ? "none" : known) + ")");
+}
+
+double Visualizer::snap(const Control& c, double value) const {
+  // As dat.GUI does: clamp to the range, round to a whole number of steps from min.
+  if (!std::isfinite(value)) return c.value;
+  const double v = std::clamp(value, c.min, c.max);
+  return std::clamp(c.min + std::round((v - c.min) / c.step) * c.step, c.min, c.max);
+}
+
+void Visualizer::add_slider(std::string_view name, double min, double max, double step, double value) {
+  const Value command = set_slider_command(name, min, max, step, value);  // validates
+  Control c;
+  c.slider = true;
+  c.min = min;
+  c.max = max;
+  c.step = step;
+  c.value = snap(c, value);
+  Value snapped = set_slider_command(name, min, max, step, c.value);
+  auto m = std::make_shared<const std::vector<std::uint8_t>>(encode(snapped));
+  c.message = m;
+  server_->broadcast(m, [&] {
+    std::lock_guard lock(tree_mutex_);
+    auto it = controls_.find(name);
+    c.order = it != controls_.end() ? it->second.order : next_control_order_++;
+    controls_[std::string(name)] = c;
+  });
+}
+
+double Visualizer::slider_value(std::string_view name) const {
+  std::lock_guard lock(tree_mutex_);
+  const Control& c = control(name);
+  if (!c.slider) throw Error("Visualizer: control '" + std::string(name) + "' is a button, not a slider");
+  return c.value;
+}
+
+void Visualizer::set_slider_value(std::string_view name, double value) {
+  Control c;
+  {
+    std::lock_guard lock(tree_mutex_);
+    c = control(name);
+  }
+  if (!c.slider) throw Error("Visualizer: control '" + std::string(name) + "' is a button, not a slider");
+  const double v = snap(c, value);
+  auto m = std::make_shared<const std::vector<std::uint8_t>>(encode(set_control_value_command(name, v)));
+  server_->broadcast(m, [&] {
+    std::lock_guard lock(tree_mutex_);
+    auto it = controls_.find(name);
+    if (it == controls_.end()) return;
+    it->second.value = v;
+    it->second.message = std::make_shared<const std::vector<std::uint8_t>>(
+        encode(set_slider_command(name, c.min, c.max, c.step, v)));
+  });
+}
+
+void Visualizer::add_button(std::string_view name) {
+  auto m = std::make_shared<const std::vector<std::uint8_t>>(encode(set_button_command(name)));
+  server_->broadcast(m, [&] {
+    std::lock_guard lock(tree_mutex_);
+    auto it = controls_.find(name);
+    Control c;
+    c.order = it != controls_.end() ? it->second.order : next_control_order_++;
+    c.message = m;
+    controls_[std::string(name)] = c;
+  });
+}
+
+int Visualizer::button_clicks(std::string_view name) const {
+  std::lock_guard lock(tree_mutex_);
+  const Control& c = control(name);
+  if (c.slider) throw Error("Visualizer: control '" + std::string(name) + "' is a slider, not a button");
+  return c.clicks;
+}
+
+void Visualizer::remove_control(std::string_view name) {
+  auto m = std::make_shared<const std::vector<std::uint8_t>>(encode(delete_control_command(name)));
+  server_->broadcast(m, [&] {
+    std::lock_guard lock(tree_mutex_);
+    if (auto it = controls_.find(name); it != controls_.end()) controls_.erase(it);
+  });
+}
+
+void Visualizer::on_slider(std::string_view name, double value) {
+  bool known = false;
+  double v = value;
+  {
+    std::lock_guard lock(tree_mutex_);
+    auto it = controls_.find(name);
+    known = it != controls_.end() && it->second.slider;
+    if (known) v = snap(it->second, value);
+  }
+  if (!known) {
+    log(LogLevel::error, "viz: a browser moved slider '" + std::string(name) + "', which does not exist; ignored");
+    return;
+  }
+  set_slider_value(name, v);  // stores it and shows it in the other browsers
+  if (options_.on_control) options_.on_control(name, v);
+}
+
+void Visualizer::on_button(std::string_view name) {
+  bool known = false;
+  {
+    std::lock_guard lock(tree_mutex_);
+    auto it = controls_.find(name);
+    known = it != controls_.end() && !it->second.slider;
+    if (known) ++it->second.clicks;
+  }
+  if (!known) {
+    log(LogLevel::error, "viz: a browser clicked button '" + std::string(name) + "', which does not exist; ignored");
+    return;
+  }
+  if (options_.on_control) options_.on_control(name, std::nan(""));
 }
 
 int Visualizer::browser_count() const { return static_cast<int>(server_->sessions().size()); }
@@ -196,6 +326,8 @@ void Visualizer::on_browser_message(std::uint64_t session, bool text, std::strin
     return;
   }
   const std::string& type = v.at("type").as_string();
+  if (type == "slider") return on_slider(v.at("name").as_string(), v.at("value").as_number());
+  if (type == "button") return on_button(v.at("name").as_string());
   std::lock_guard lock(reply_mutex_);
   if (type == "robodyn_echo") {
     auto& seen = echo_seen_[session];

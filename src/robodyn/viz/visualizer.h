@@ -15,6 +15,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -47,6 +48,9 @@ struct VisualizerOptions {
   std::size_t max_queued_bytes = 1u << 30;
   /// Diagnostics (connections, bad frames). Default: one line on stderr per message.
   LogFunction log;
+  /// Called on the server thread when a browser moves a slider (its new, clamped value) or
+  /// clicks a button (value NaN). Keep it short; it may call the Visualizer.
+  std::function<void(std::string_view name, double value)> on_control;
 };
 
 /// A PNG rendered by a browser.
@@ -88,6 +92,19 @@ class Visualizer {
   /// robodyn::Error for malformed commands.
   void send(const Value& command);
 
+  // ---- controls in the page's panel (replayed to new browsers, not part of the scene) ----
+  /// Adds or replaces a slider. Values are clamped to [min, max] and rounded to `step`.
+  void add_slider(std::string_view name, double min, double max, double step, double value);
+  /// The slider's value: the last one a browser set, or the program. Throws robodyn::Error
+  /// naming the known controls for an unknown name.
+  double slider_value(std::string_view name) const;
+  /// Moves the slider in every browser (and for slider_value).
+  void set_slider_value(std::string_view name, double value);
+  void add_button(std::string_view name);
+  /// Clicks on the button so far, summed over browsers.
+  int button_clicks(std::string_view name) const;
+  void remove_control(std::string_view name);
+
   // ---- browsers -------------------------------------------------------------------------
   int browser_count() const;
   /// Waits until `count` browsers are connected. False on timeout.
@@ -111,7 +128,7 @@ class Visualizer {
   /// One self-contained HTML document replaying the current scene and animation offline.
   std::string static_html(StaticHtmlStats* stats = nullptr) const;
   void write_static_html(const std::filesystem::path& file) const;
-  /// The messages a new browser would get, in order (tests and export use it).
+  /// The scene messages a new browser gets, in order (its controls follow them).
   std::vector<Message> replay_messages() const;
   /// Bytes of the stored scene.
   std::size_t scene_bytes() const;
@@ -126,11 +143,24 @@ class Visualizer {
   void on_browser_message(std::uint64_t session, bool text, std::string_view payload);
   void on_browser_closed(std::uint64_t session);
   HttpReply on_http(std::string_view target) const;
+  struct Control {
+    bool slider = false;
+    double min = 0, max = 0, step = 0, value = 0;
+    int clicks = 0;
+    std::uint64_t order = 0;  // replay order: as added
+    Message message;          // the set_control carrying the current value
+  };
+  const Control& control(std::string_view name) const;  // under tree_mutex_
+  double snap(const Control& c, double value) const;
+  void on_slider(std::string_view name, double value);
+  void on_button(std::string_view name);
   void log(LogLevel level, std::string_view text) const;
 
   VisualizerOptions options_;
   mutable std::mutex tree_mutex_;  // lock order: server mutex, then this
   SceneTree tree_;
+  std::map<std::string, Control, std::less<>> controls_;  // guarded by tree_mutex_
+  std::uint64_t next_control_order_ = 0;
 
   std::mutex reply_mutex_;  // guards everything below
   std::condition_variable reply_cv_;

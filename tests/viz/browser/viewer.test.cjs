@@ -292,6 +292,33 @@ test('Atlas from its URDF shows up with its meshes, and goes away when deleted',
   await page.close();
 });
 
+test('panel sliders and buttons report back to the C++ program', async () => {
+  const page = await openPage(url);
+  await fixture.run('slider knee -1 1 0.05 0.25');
+  await fixture.run('button reset');
+  await settle(page);
+  await page.waitForSelector('input[data-control="knee"]');
+  // Drag the slider (set its value and fire the input event, as a drag does).
+  await page.evaluate(() => {
+    const input = document.querySelector('input[data-control="knee"]');
+    input.value = '0.7';
+    input.dispatchEvent(new Event('input'));
+  });
+  await page.click('button[data-control="reset"]');
+  let value;
+  let clicks;
+  for (let i = 0; i < 200; i += 1) {  // the events travel asynchronously: poll up to 10 s
+    [value] = await fixture.run('slider_value knee');
+    [clicks] = await fixture.run('clicks reset');
+    if (Number(value) === 0.7 && Number(clicks) === 1) break;
+    await page.waitForTimeout(50);
+  }
+  assert.ok(Math.abs(Number(value) - 0.7) < 1e-9, `slider value seen by C++: ${value}`);
+  assert.equal(Number(clicks), 1);
+  await shot(page, 'controls');
+  await page.close();
+});
+
 test('the static HTML export replays the scene offline', async () => {
   await fixture.run('stop_animation');
   await fixture.run('red_box');

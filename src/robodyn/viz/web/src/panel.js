@@ -41,15 +41,21 @@ export class Panel {
       viewer.seekAnimation(Number(this.scrub.value) * viewer.animationDuration());
     });
     this.animationBox = el('div', {}, this.playButton, this.resetButton, this.timeLabel, this.scrub);
+    this.controlsBox = el('div');
+    this.controlsTitle = el('h3', { textContent: 'Controls' });
     this.root = el('div', { className: 'robodyn-panel' },
       el('div', {}, 'robodyn viewer · ', this.status),
       el('h3', { textContent: 'Scene' }), this.treeBox,
+      this.controlsTitle, this.controlsBox,
       el('h3', { textContent: 'Animation' }), this.animationBox);
     container.append(this.root);
     this.treeTimer = null;
     this.openState = new Map();  // path → folded or not, kept across rebuilds
     viewer.on('tree', () => this.scheduleTree());
     viewer.on('animation', () => this.updateAnimation());
+    viewer.on('controls', () => this.updateControls());
+    this.sliders = new Map();  // name → {input, label}
+    this.updateControls();
     this.scheduleTree();
     this.updateAnimation();
   }
@@ -99,6 +105,46 @@ export class Panel {
       return ul;
     };
     this.treeBox.replaceChildren(list(this.viewer.tree.root, 0));
+  }
+
+  // Rebuilt when the set of controls changes; values update in place (a slider being
+  // dragged keeps its element).
+  updateControls() {
+    const v = this.viewer;
+    const names = [...v.panelControls.keys()].join('\n');
+    if (names !== this.controlNames) {
+      this.controlNames = names;
+      this.sliders.clear();
+      const rows = [];
+      for (const c of v.panelControls.values()) {
+        if (c.slider) {
+          const input = el('input', { type: 'range', min: c.min, max: c.max, step: c.step, value: c.value });
+          input.dataset.control = c.name;
+          const label = el('span', { textContent: ` ${Number(c.value).toFixed(3)}` });
+          input.addEventListener('input', () => {
+            label.textContent = ` ${Number(input.value).toFixed(3)}`;
+            v.moveSlider(c.name, Number(input.value));
+          });
+          this.sliders.set(c.name, { input, label });
+          rows.push(el('div', {}, el('div', {}, c.name, label), input));
+        } else {
+          const button = el('button', { textContent: c.name, onclick: () => v.clickButton(c.name) });
+          button.dataset.control = c.name;
+          rows.push(el('div', {}, button));
+        }
+      }
+      this.controlsBox.replaceChildren(...rows);
+    }
+    for (const [name, s] of this.sliders) {
+      const c = v.panelControls.get(name);
+      if (c && document.activeElement !== s.input) {
+        s.input.value = String(c.value);
+        s.label.textContent = ` ${Number(c.value).toFixed(3)}`;
+      }
+    }
+    const any = v.panelControls.size > 0;
+    this.controlsTitle.style.display = any ? '' : 'none';
+    this.controlsBox.style.display = any ? '' : 'none';
   }
 
   updateAnimation() {

@@ -51,7 +51,10 @@ export class Viewer {
     this.framePeriod = 16;  // smoothed ms between frames drawn back to back
     this.renderedLastCallback = false;
     this.errors = [];
-    this.listeners = { tree: [], animation: [] };
+    this.listeners = { tree: [], animation: [], controls: [] };
+    // Panel controls by name: {name, slider, min, max, step, value}. The `callback` of
+    // MeshCat's set_control is never evaluated: changes go back as {type: slider|button}.
+    this.panelControls = new Map();
     this.tree = new SceneTree(this.scene);
     this.nodeCache = new Map();  // path string → SceneNode, for the set_transform hot path
     this.scratchMatrix = new THREE.Matrix4();
@@ -117,6 +120,8 @@ export class Viewer {
     this.stopAnimation();
     this.tree.clear();
     this.nodeCache.clear();
+    this.panelControls.clear();
+    this.emit('controls');
     this.background = { top: [0.95, 0.95, 1.0], bottom: [0.6, 0.62, 0.7], visible: true };
     this.createDefaultScene();
     this.treeChanged();
@@ -146,9 +151,10 @@ export class Viewer {
     this.renderedLastCallback = false;
     if (!this.dirty) return;
     // While messages stream in on a machine that draws slowly (software WebGL, < 20 frames
-    // a second), drawing takes the CPU the messages need: then draw once a second.
+    // a second), drawing takes the CPU the messages need: then draw once a second, or less
+    // often when one frame takes longer than 100 ms (at most ~10% of the time drawing).
     const streaming = now - this.lastMessage < 50;
-    if (streaming && this.framePeriod > 50 && now - this.lastRender < 1000) return;
+    if (streaming && this.framePeriod > 50 && now - this.lastRender < Math.max(1000, 10 * this.framePeriod)) return;
     this.dirty = false;
     this.lastRender = now;
     this.renderedLastCallback = true;
@@ -199,6 +205,9 @@ export class Viewer {
       case 'capture_image': return this.captureImage(cmd.xres || 1920, cmd.yres || 1080);
       case 'save_image': return this.saveImage();
       case 'robodyn_echo': return this.send({ type: 'robodyn_echo', id: cmd.id });
+      case 'set_control': return this.setControl(cmd);
+      case 'set_control_value': return this.setControlValue(cmd.name, cmd.value);
+      case 'delete_control': this.panelControls.delete(cmd.name); return this.emit('controls');
       default: return console.warn(`robodyn viewer: ignoring command '${cmd.type}'`);
     }
   }
@@ -302,6 +311,31 @@ export class Viewer {
     this.controls.target.set(value[0], value[1], value[2]);
     this.controls.update();
   }
+
+  // ---- controls ---------------------------------------------------------------------------
+  setControl(cmd) {
+    const slider = cmd.value !== undefined;
+    this.panelControls.set(cmd.name, {
+      name: cmd.name, slider, value: cmd.value, min: cmd.min ?? 0, max: cmd.max ?? 1, step: cmd.step ?? 0.01,
+    });
+    this.emit('controls');
+  }
+
+  setControlValue(name, value) {
+    const c = this.panelControls.get(name);
+    if (!c || !c.slider) throw new Error(`no slider named '${name}'`);
+    c.value = value;
+    this.emit('controls');
+  }
+
+  // From the panel: report to the server (which answers with set_control_value).
+  moveSlider(name, value) {
+    const c = this.panelControls.get(name);
+    if (c) c.value = value;
+    this.send({ type: 'slider', name, value });
+  }
+
+  clickButton(name) { this.send({ type: 'button', name }); }
 
   // ---- animation ------------------------------------------------------------------------
   stopAnimation() {
