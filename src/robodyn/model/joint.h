@@ -14,6 +14,8 @@
 //                         normal n = `axis` (e_x × e_y = n); v = [v_x v_y ω] with v_x, v_y
 //                         along the child's e_x, e_y; S = [0 0 n; e_x e_y 0]
 //   spherical  nq 4 nv 3  q = [qw qx qy qz]; v = ω (child frame); S = [I₃; 0]
+// Bias acceleration: S is constant in the child frame for every type, so a joint's own bias
+// acceleration Ṡ v is zero there; in world coordinates it is V_WB ×ₘ (S_W v) (dynamics).
 // Coordinate names (`robodyn info`): one-coordinate joints use the joint's name; others add a
 // suffix: floating J_qw J_qx J_qy J_qz J_x J_y J_z / J_wx J_wy J_wz J_vx J_vy J_vz; planar
 // J_x J_y J_theta / J_vx J_vy J_w; spherical J_qw J_qx J_qy J_qz / J_wx J_wy J_wz.
