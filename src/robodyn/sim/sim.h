@@ -1,0 +1,17 @@
+// The sim module's map (DESIGN §12).
+//
+// ODE:          MechanismOde<T> — x = [q; v; s] → ẋ with contact wrenches and a controller.
+// Controllers:  Controller<T>, FunctionController<T>, PeriodicController<T> (zero-order hold).
+// Integrators:  RungeKutta4Integrator, MuntheKaas4Integrator, DormandPrince54Integrator;
+//               make_integrator(kind, ode, options), integrator_kind_from_name.
+// Simulation:   simulate(state, final_time, controller, options) → SimulationResult
+//               (Trajectory t, q, v, s; status and message; steps; wall time).
+#pragma once
+
+#include "robodyn/sim/controller.h"
+#include "robodyn/sim/dormand_prince.h"
+#include "robodyn/sim/integrator.h"
+#include "robodyn/sim/mechanism_ode.h"
+#include "robodyn/sim/munthe_kaas.h"
+#include "robodyn/sim/runge_kutta4.h"
+#include "robodyn/sim/simulate.h"

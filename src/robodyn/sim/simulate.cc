@@ -1,0 +1,188 @@
+// simulate() (simulate.h), instantiated for double and Dual.
+#include "robodyn/sim/simulate.h"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <thread>
+
+#include "robodyn/common/error.h"
+
+namespace robodyn {
+
+const char* simulation_status_name(SimulationStatus status) {
+  switch (status) {
+    case SimulationStatus::completed: return "completed";
+    case SimulationStatus::diverged: return "diverged";
+    case SimulationStatus::controller_failure: return "controller_failure";
+    case SimulationStatus::step_failure: return "step_failure";
+    case SimulationStatus::stopped_by_callback: return "stopped_by_callback";
+  }
+  return "?";
+}
+
+namespace {
+
+// The first coordinate of x that is non-finite or a velocity above max_speed, or −1.
+template <typename T>
+int first_bad_coordinate(const VecX<T>& x, int nq, int nv, double max_speed) {
+  for (int i = 0; i < static_cast<int>(x.size()); ++i) {
+    const double xi = value_of(x[i]);
+    if (!std::isfinite(xi)) return i;
+    if (i >= nq && i < nq + nv && std::abs(xi) > max_speed) return i;
+  }
+  return -1;
+}
+
+template <typename T>
+bool renormalize(const Mechanism& m, VecX<T>& x) {
+  using std::sqrt;
+  bool changed = false;
+  for (const Joint& j : m.joints()) {
+    if (j.type != JointType::floating && j.type != JointType::spherical) continue;
+    const T n = sqrt(x.template segment<4>(j.q_index).squaredNorm());
+    if (std::abs(value_of(n) - 1.0) > 1e-10) {
+      x.template segment<4>(j.q_index) /= n;
+      changed = true;
+    }
+  }
+  return changed;
+}
+
+}  // namespace
+
+template <typename T>
+SimulationResult<T> simulate(MechanismState<T>& state, double final_time, Controller<T>* controller,
+                             const SimulationOptions<T>& options) {
+  const Mechanism& m = state.mechanism();
+  if (!(final_time >= 0) || !std::isfinite(final_time))
+    throw Error("simulate: final time must be finite and >= 0 (got " + std::to_string(final_time) + ")");
+  if (!(options.sample_interval >= 0)) throw Error("simulate: sample interval must be >= 0");
+  MechanismOde<T> ode(m, options.contact, controller);
+  if (state.s().size() != ode.ns()) state.resize_s(ode.ns());
+  auto integrator = make_integrator(options.integrator, ode, options.integrator_options);
+  const int nq = ode.nq(), nv = ode.nv(), ns = ode.ns();
+  VecX<T> x(ode.nx()), x_prev(ode.nx());
+  x.head(nq) = state.q();
+  x.segment(nq, nv) = state.v();
+  x.tail(ns) = state.s();
+
+  SimulationResult<T> out;
+  Trajectory<T>& traj = out.trajectory;
+  const double sample = options.sample_interval;
+  if (options.record && sample > 0) {
+    const std::size_t n = static_cast<std::size_t>(final_time / sample) + 2;
+    traj.t.reserve(n);
+    traj.q.reserve(n);
+    traj.v.reserve(n);
+    traj.s.reserve(n);
+  }
+  const auto wall0 = std::chrono::steady_clock::now();
+  double t = 0.0;
+  bool stopped = false;
+  auto record = [&](double time) {
+    if (options.record) {
+      traj.t.push_back(time);
+      traj.q.push_back(x.head(nq));
+      traj.v.push_back(x.segment(nq, nv));
+      traj.s.push_back(x.tail(ns));
+    }
+    if (options.on_sample) {
+      state.set_q(x.head(nq));
+      state.set_v(x.segment(nq, nv));
+      state.set_s(x.tail(ns));
+      if (!options.on_sample(time, state)) stopped = true;
+    }
+  };
+  const double period = controller ? controller->period() : 0.0;
+  long next_tick = 0, next_sample = 1;
+  auto tick = [&](double time) {
+    ode.set_state(x);
+    controller->tick(time, ode.state());
+    integrator->invalidate();
+    ++out.controller_ticks;
+    ++next_tick;
+  };
+  record(0.0);
+  const double eps = 1e-12 * (1.0 + final_time);
+  if (period > 0 && final_time > eps) tick(0.0);
+  const bool may_renormalize = options.renormalize_quaternions && options.integrator != IntegratorKind::munthe_kaas4;
+  while (!stopped && t < final_time - eps) {
+    double target = final_time;
+    if (period > 0) target = std::min(target, next_tick * period);
+    if (sample > 0) target = std::min(target, next_sample * sample);
+    x_prev = x;
+    const double h = integrator->step(t, x, target - t);
+    if (h <= 0) {
+      if (controller && controller->failed()) {
+        out.status = SimulationStatus::controller_failure;
+        out.message = std::string("controller failure at t = ") + std::to_string(t) + " s: " + controller->message();
+      } else {
+        out.status = SimulationStatus::step_failure;
+        out.message = "step size fell below the minimum at t = " + std::to_string(t) + " s (stiff or diverging)";
+      }
+      x = x_prev;
+      break;
+    }
+    double t_new = t + h;
+    if (std::abs(t_new - target) <= eps) t_new = target;
+    const int bad = first_bad_coordinate(x, nq, nv, options.max_speed);
+    if (bad >= 0) {
+      std::ostringstream msg;
+      const double value = value_of(x[bad]);
+      msg << "simulation diverged at t = " << t_new << " s: ";
+      if (bad < nq) msg << "position " << m.q_names()[bad];
+      else if (bad < nq + nv) msg << "velocity " << m.v_names()[bad - nq];
+      else msg << "contact state " << bad - nq - nv;
+      msg << " = " << value << (std::isfinite(value) ? " exceeds the speed limit" : " is not finite")
+          << "; last good state kept at t = " << t << " s (try a smaller step)";
+      out.status = SimulationStatus::diverged;
+      out.message = msg.str();
+      x = x_prev;
+      break;
+    }
+    if (options.contact) {
+      ode.set_state(x);
+      options.contact->reset_separated_states(ode.state());
+      x.tail(ns) = ode.state().s();
+    }
+    if (may_renormalize && renormalize(m, x)) integrator->invalidate();
+    t = t_new;
+    ++out.steps;
+    if (period > 0 && t >= next_tick * period - eps && t < final_time - eps) tick(t);
+    if (sample == 0 || t >= next_sample * sample - eps) {
+      record(t);
+      if (sample > 0) ++next_sample;
+    }
+    if (options.realtime_rate > 0) {
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      const double ahead = t / options.realtime_rate - wall;
+      if (ahead > 1e-3) std::this_thread::sleep_for(std::chrono::duration<double>(ahead));
+    }
+  }
+  if (stopped) {
+    out.status = SimulationStatus::stopped_by_callback;
+    out.message = "stopped by the sample callback at t = " + std::to_string(t) + " s";
+  }
+  if (options.record && (traj.t.empty() || traj.t.back() != t)) {
+    traj.t.push_back(t);
+    traj.q.push_back(x.head(nq));
+    traj.v.push_back(x.segment(nq, nv));
+    traj.s.push_back(x.tail(ns));
+  }
+  state.set_q(x.head(nq));
+  state.set_v(x.segment(nq, nv));
+  state.set_s(x.tail(ns));
+  out.final_time = t;
+  out.evaluations = ode.evaluations();
+  out.rejected_steps = integrator->rejected_steps();
+  out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return out;
+}
+
+template SimulationResult<double> simulate(MechanismState<double>&, double, Controller<double>*,
+                                           const SimulationOptions<double>&);
+template SimulationResult<Dual> simulate(MechanismState<Dual>&, double, Controller<Dual>*,
+                                         const SimulationOptions<Dual>&);
+
+}  // namespace robodyn

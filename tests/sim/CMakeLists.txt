@@ -1,0 +1,2 @@
+file(GLOB ROBODYN_SIM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+robodyn_test(robodyn_sim_tests SOURCES ${ROBODYN_SIM_TESTS} LIBS robodyn_sim TIMEOUT 120)
