@@ -253,6 +253,24 @@ TEST(GoldfarbIdnani, SolvesDegenerateProblems) {
   EXPECT_LE(kkt_residuals(doubled, twice).max(), kKktTolerance * scale_of(doubled, twice));
 }
 
+// Equal lower and upper bounds (a disabled contact's 0 ≤ ρ ≤ 0, or l = u on a general
+// row) pin the value; either side may carry the multiplier.
+TEST(GoldfarbIdnani, SolvesEqualLowerAndUpperBounds) {
+  DenseQp qp = testing::random_qp({30, 3, 20}, 31);
+  QpSolution free_solution;
+  ASSERT_EQ(GoldfarbIdnaniSolver().solve(qp, free_solution), QpStatus::kOptimal);
+  for (int i : {2, 7, 11}) qp.var_lower[i] = qp.var_upper[i] = free_solution.x[i] + 0.3;
+  qp.ineq_lower[4] = qp.ineq_upper[4] = qp.ineq_matrix.row(4).dot(free_solution.x) - 0.2;
+  GoldfarbIdnaniSolver solver;
+  QpSolution s;
+  for (int round = 0; round < 2; ++round) {  // cold, then warm from the pinned active set
+    ASSERT_EQ(solver.solve(qp, s), QpStatus::kOptimal) << s.message();
+    for (int i : {2, 7, 11}) EXPECT_NEAR(s.x[i], qp.var_lower[i], 1e-12);
+    EXPECT_NEAR(qp.ineq_matrix.row(4).dot(s.x), qp.ineq_lower[4], 1e-10);
+    EXPECT_LE(kkt_residuals(qp, s).max(), kKktTolerance * scale_of(qp, s));
+  }
+}
+
 TEST(GoldfarbIdnani, ReusesFactorizationWhenHessianUnchanged) {
   DenseQp qp = testing::random_qp({20, 3, 10}, 5);
   GoldfarbIdnaniSolver solver;
