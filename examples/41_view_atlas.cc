@@ -1,11 +1,14 @@
 // Atlas in the browser: the URDF's visuals (OBJ meshes through package://), the nominal
-// pose, then a squat animation played by the browser and a live wave streamed from C++.
-// This is what `robodyn view <urdf>` serves. ROBODYN_EXAMPLE_SHORT=1 (as CTest sets) builds
-// the scene and exits.
+// pose, a squat animation played by the browser, a wave streamed from C++, then one panel
+// slider per joint that moves the robot through the server (what `robodyn view <urdf>`
+// serves). ROBODYN_EXAMPLE_SHORT=1 (as CTest sets) builds the scene and exits.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <iostream>
+#include <mutex>
 #include <thread>
 
 #include "robodyn/dynamics/mechanism_state.h"
@@ -22,7 +25,15 @@ int main(int argc, char** argv) {
   options.floating = true;  // pelvis on a floating joint: q = [qw qx qy qz px py pz, joints]
   const robodyn::Mechanism atlas = robodyn::mechanism_from_urdf(urdf, options);
 
-  viz::Visualizer vis;
+  // Slider moves arrive on the server thread; they update a shared configuration.
+  std::mutex mutex;
+  std::function<void(std::string_view, double)> on_slider;
+  viz::VisualizerOptions vis_options;
+  vis_options.on_control = [&](std::string_view name, double value) {
+    std::lock_guard lock(mutex);
+    if (on_slider) on_slider(name, value);
+  };
+  viz::Visualizer vis(vis_options);
   viz::MechanismVisualizer robot(atlas, vis, "/atlas");
   for (const auto& w : robot.warnings()) std::cerr << "warning: " << w << '\n';
   std::cout << "Atlas (" << robot.visuals_shown() << " visuals) at " << vis.url() << std::endl;
@@ -67,6 +78,24 @@ int main(int argc, char** argv) {
     robot.set_configuration(state);
     std::this_thread::sleep_until(start + std::chrono::microseconds(16667 * (k + 1)));
   }
-  vis.flush();
+
+  // Finally, one slider per 1-dof joint: dragging one re-poses the robot in every browser.
+  {
+    std::lock_guard lock(mutex);
+    for (const auto& joint : atlas.joints()) {
+      if (joint.nq != 1) continue;
+      const auto& lower = joint.limits.position_lower;
+      const auto& upper = joint.limits.position_upper;
+      const double lo = !lower.empty() && std::isfinite(lower[0]) ? lower[0] : -M_PI;
+      const double hi = !upper.empty() && std::isfinite(upper[0]) && upper[0] > lo ? upper[0] : lo + 2 * M_PI;
+      vis.add_slider(joint.name, lo, hi, 0.01, std::clamp(state.q()[joint.q_index], lo, hi));
+    }
+    on_slider = [&](std::string_view name, double value) {
+      state.mutable_q()[atlas.joint(atlas.find_joint(std::string(name))).q_index] = value;
+      robot.set_configuration(state);
+    };
+  }
+  std::cout << "drag the joint sliders in the page; Ctrl-C to quit" << std::endl;
+  std::this_thread::sleep_for(std::chrono::minutes(10));
   return 0;
 }

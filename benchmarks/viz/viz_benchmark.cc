@@ -57,7 +57,10 @@ class Browser {
     std::vector<std::string> args = {chromium, "--headless", "--no-sandbox", "--disable-gpu",
                                      "--enable-unsafe-swiftshader", "--disable-background-networking",
                                      "--disable-component-update", "--disable-sync", "--no-first-run",
+                                     // as playwright starts it: no throttling of a page nobody looks at
                                      "--disable-renderer-backgrounding", "--disable-background-timer-throttling",
+                                     "--disable-backgrounding-occluded-windows", "--disable-ipc-flooding-protection",
+                                     "--disable-hang-monitor", "--disable-dev-shm-usage", "--disable-extensions",
                                      "--user-data-dir=" + profile_, "--window-size=640,480", url};
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());

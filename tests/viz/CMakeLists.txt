@@ -2,7 +2,8 @@
 # real-browser tests (headless Chromium driven by playwright-core from node's test runner).
 robodyn_test(robodyn_viz_protocol_tests SOURCES protocol_test.cc LIBS robodyn_viz)
 robodyn_test(robodyn_viz_server_tests SOURCES server_test.cc LIBS robodyn_viz)
-target_compile_definitions(robodyn_viz_server_tests PRIVATE MSGPACK_NO_BOOST)
+# Whether this build was meant to embed the real client (npm found, ROBODYN_VIZ_WEB on).
+target_compile_definitions(robodyn_viz_server_tests PRIVATE ROBODYN_VIZ_EXPECT_WEB=$<BOOL:${ROBODYN_VIZ_HAVE_WEB}>)
 
 # Real browser: node's test runner drives Debian's Chromium with playwright-core (installed by
 # the viz module's npm ci) against browser_fixture, a scripted scene server.

@@ -46,6 +46,33 @@ std::string cube_stl() {
   return s.str();
 }
 
+// The same cube as a minimal Collada document (Z_UP, one triangle list).
+std::string cube_dae() {
+  std::ostringstream positions, indices;
+  for (const char* v : {"-.5 -.5 -.5", ".5 -.5 -.5", ".5 .5 -.5", "-.5 .5 -.5", "-.5 -.5 .5", ".5 -.5 .5", ".5 .5 .5",
+                        "-.5 .5 .5"})
+    positions << v << ' ';
+  const int f[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
+                        {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
+  for (const auto& t : f) indices << t[0] << ' ' << t[1] << ' ' << t[2] << ' ';
+  return "<?xml version=\"1.0\"?>\n"
+         "<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" version=\"1.4.1\">\n"
+         "<asset><unit meter=\"1\"/><up_axis>Z_UP</up_axis></asset>\n"
+         "<library_geometries><geometry id=\"cube\"><mesh>\n"
+         "<source id=\"p\"><float_array id=\"pa\" count=\"24\">" + positions.str() + "</float_array>"
+         "<technique_common><accessor source=\"#pa\" count=\"8\" stride=\"3\">"
+         "<param name=\"X\" type=\"float\"/><param name=\"Y\" type=\"float\"/><param name=\"Z\" type=\"float\"/>"
+         "</accessor></technique_common></source>\n"
+         "<vertices id=\"v\"><input semantic=\"POSITION\" source=\"#p\"/></vertices>\n"
+         "<triangles count=\"12\"><input semantic=\"VERTEX\" source=\"#v\" offset=\"0\"/><p>" + indices.str() +
+         "</p></triangles>\n"
+         "</mesh></geometry></library_geometries>\n"
+         "<library_visual_scenes><visual_scene id=\"s\"><node id=\"n\"><instance_geometry url=\"#cube\"/></node>"
+         "</visual_scene></library_visual_scenes>\n"
+         "<scene><instance_visual_scene url=\"#s\"/></scene>\n"
+         "</COLLADA>\n";
+}
+
 void run(viz::Visualizer& v, const std::string& line) {
   std::istringstream in(line);
   std::string cmd;
@@ -67,6 +94,10 @@ void run(viz::Visualizer& v, const std::string& line) {
     v.set_object("/test/stl", viz::MeshFile{"stl", cube_stl(), Eigen::Vector3d::Constant(0.8)},
                  {.color = {0, 0, 1, 1}});
     v.set_transform("/test/stl", translation(0, 0.8, 0));
+  } else if (cmd == "dae") {  // a Collada cube (yellow) below the others
+    v.set_object("/test/dae", viz::MeshFile{"dae", cube_dae(), Eigen::Vector3d::Constant(0.5)},
+                 {.color = {1, 1, 0, 1}});
+    v.set_transform("/test/dae", translation(0, 0, -0.8));
   } else if (cmd == "animation") {  // /test/box slides from y = -1 to y = +1 over 2 s, repeating
     viz::Animation anim(30);
     anim.set_transform(0, "/test/box", translation(0, -1, 0));

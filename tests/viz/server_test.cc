@@ -106,7 +106,7 @@ TEST(VizServer, ServesPageBundleAndDownloadAndNothingElse) {
     EXPECT_EQ(r.body, std::string(viz::viewer_bundle()));
     EXPECT_NE(r.content_type.find("javascript"), std::string::npos);
   }
-  EXPECT_TRUE(viz::viewer_bundle_is_real()) << "the build embedded the placeholder bundle (npm missing?)";
+  EXPECT_EQ(viz::viewer_bundle_is_real(), ROBODYN_VIZ_EXPECT_WEB == 1) << "the embedded bundle is not the one the build made";
   EXPECT_EQ(http_get(v.port(), "/nothing-here").status, 404);
   EXPECT_EQ(http_get(v.port(), "/files/x").status, 404);  // no files_root configured
   v.set_object("/box", viz::Box{});

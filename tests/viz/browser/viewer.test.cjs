@@ -77,13 +77,14 @@ async function census(page, png) {
     const ctx = c.getContext('2d');
     ctx.drawImage(img, 0, 0);
     const d = ctx.getImageData(0, 0, c.width, c.height).data;
-    const n = { red: 0, green: 0, blue: 0, width: c.width, height: c.height };
+    const n = { red: 0, green: 0, blue: 0, yellow: 0, width: c.width, height: c.height };
     for (let i = 0; i < d.length; i += 4) {
       const [r, g, b] = [d[i], d[i + 1], d[i + 2]];
       // Saturated primaries only: the background, grid and panel are grey or dark.
       if (r > 120 && g < 60 && b < 60) n.red += 1;
       if (g > 120 && r < 60 && b < 60) n.green += 1;
       if (b > 120 && r < 60 && g < 60) n.blue += 1;
+      if (r > 120 && g > 120 && b < 60) n.yellow += 1;
     }
     return n;
   }, png.toString('base64'));
@@ -181,13 +182,18 @@ test('a red box appears, and is gone after delete', async () => {
   await page.close();
 });
 
-test('OBJ and STL mesh files render with the message material', async () => {
+test('OBJ, STL and DAE mesh files render with the message material', async () => {
   const page = await openPage(url);
   await fixture.run('meshes');
+  await fixture.run('dae');
   await settle(page);
-  const n = await shot(page, 'meshes_obj_green_stl_blue');
+  const n = await shot(page, 'meshes_obj_green_stl_blue_dae_yellow');
+  // Each cube is 0.8 m (DAE 0.5 m) at about 3 m: thousands of pixels; 1500 (DAE 500) is a
+  // floor well above stray antialiased edges of other colours.
   assert.ok(n.green > 1500, `green (OBJ) pixels: ${n.green}`);
   assert.ok(n.blue > 1500, `blue (STL) pixels: ${n.blue}`);
+  assert.ok(n.yellow > 500, `yellow (DAE) pixels: ${n.yellow}`);
+  await fixture.run('delete /test/dae');
   assert.deepEqual(await page.evaluate(() => window.robodyn_viewer.errors), []);
   await page.close();
 });
