@@ -4,6 +4,8 @@
 // Controllers:  Controller<T>, FunctionController<T>, PeriodicController<T> (zero-order hold).
 // Integrators:  RungeKutta4Integrator, MuntheKaas4Integrator, DormandPrince54Integrator;
 //               make_integrator(kind, ode, options), integrator_kind_from_name.
+// Standing:     PdHoldController, make_pd_hold (PD + stance feed-forward),
+//               set_atlas_nominal_configuration, place_on_ground.
 // Simulation:   simulate(state, final_time, controller, options) → SimulationResult
 //               (Trajectory t, q, v, s; status and message; steps; wall time).
 #pragma once
@@ -15,3 +17,5 @@
 #include "robodyn/sim/munthe_kaas.h"
 #include "robodyn/sim/runge_kutta4.h"
 #include "robodyn/sim/simulate.h"
+#include "robodyn/sim/pd_hold.h"
+#include "robodyn/sim/standing.h"

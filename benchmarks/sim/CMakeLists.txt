@@ -1,0 +1,8 @@
+# robodyn-sim-bench: real-time factor of Atlas standing under the PD hold on flat ground with
+# its 12 foot points, per integrator and step.
+if(TARGET robodyn_sim)
+  add_executable(robodyn-sim-bench atlas_standing_bench.cc)
+  target_link_libraries(robodyn-sim-bench PRIVATE benchmark::benchmark robodyn_sim)
+  target_compile_definitions(robodyn-sim-bench PRIVATE ROBODYN_MODELS_DIR="${ROBODYN_MODELS_DIR}")
+  set_target_properties(robodyn-sim-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endif()
