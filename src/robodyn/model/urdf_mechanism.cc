@@ -47,8 +47,17 @@ Mechanism mechanism_from_urdf_document(const UrdfDocument& doc, const UrdfMechan
   MechanismBuilder builder(doc.robot_name);
   // Bodies in topological order so that body ids follow the tree.
   std::vector<BodyId> body_of_link(doc.links.size(), -1);
+  // A root link named "world" is the world itself (the usual way to write a fixed-base
+  // URDF, and what write_urdf produces when joints hang from the world).
+  const bool root_is_world = doc.root_link_name == "world";
+  if (root_is_world && options.floating)
+    throw UrdfError(doc.source + ": the root link is 'world'; it cannot get a floating base", doc.source, 0);
   for (std::size_t li : doc.topological_order) {
     const UrdfLink& link = doc.links[li];
+    if (root_is_world && li == doc.root_link) {
+      body_of_link[li] = MechanismBuilder::world();
+      continue;
+    }
     SpatialInertia<double> inertia;
     if (link.inertial) {
       const Mat3<double> R = link.inertial->origin.rotation();
@@ -62,7 +71,7 @@ Mechanism mechanism_from_urdf_document(const UrdfDocument& doc, const UrdfMechan
   root.type = options.floating ? JointType::floating : JointType::fixed;
   root.parent = MechanismBuilder::world();
   root.child = body_of_link[doc.root_link];
-  builder.add_joint(root);
+  if (!root_is_world) builder.add_joint(root);
   for (std::size_t li : doc.topological_order) {
     if (!doc.parent_joint[li]) continue;
     const UrdfJoint& uj = doc.joints[*doc.parent_joint[li]];
