@@ -8,6 +8,7 @@
 //               set_atlas_nominal_configuration, place_on_ground.
 // Simulation:   simulate(state, final_time, controller, options) → SimulationResult
 //               (Trajectory t, q, v, s; status and message; steps; wall time).
+// Recording:    TrajectoryWriter, write_trajectory, read_trajectory (CSV / JSON lines).
 #pragma once
 
 #include "robodyn/sim/controller.h"
@@ -19,3 +20,4 @@
 #include "robodyn/sim/simulate.h"
 #include "robodyn/sim/pd_hold.h"
 #include "robodyn/sim/standing.h"
+#include "robodyn/sim/recording.h"
