@@ -50,4 +50,10 @@ expect_error 'cannot open' "$robodyn" dynamics "$models/rbd_test_urdf/Acrobot.ur
 expect_error 'missing.urdf' "$robodyn" dynamics "$tmp/missing.urdf" --state "$tmp/s.json"
 printf '<robot name="x">\n<link name="a"/>\n<joint name="j" type="wobbly"><parent link="a"/><child link="b"/></joint>\n</robot>\n' >"$tmp/bad.urdf"
 expect_error 'bad.urdf:3' "$robodyn" info "$tmp/bad.urdf"
+# convert: merged Atlas written and read back has the same coordinates.
+"$robodyn" convert "$models/atlas/atlas.urdf" "$tmp/atlas_merged.urdf" >/dev/null
+again=$("$robodyn" info "$tmp/atlas_merged.urdf" --floating --json --timing-samples 0)
+[[ $(json_get .nv <<<"$again") == 36 ]] || fail "converted Atlas nv"
+[[ "$(json_get .q_names <<<"$again")" == "$(json_get .q_names <<<"$info")" ]] || fail "converted Atlas coordinate names"
+expect_error 'cannot open' "$robodyn" convert "$models/atlas/atlas.urdf" "$tmp/no/such/dir/x.urdf"
 echo "cli_test: all checks passed"

@@ -1,0 +1,43 @@
+// `robodyn convert <in.urdf> <out.urdf>`: read a URDF into a Mechanism (merging fixed joints
+// unless told not to) and write it back as URDF — a normalized, merged copy of the model.
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "apps/robodyn/command_registry.h"
+#include "robodyn/model/urdf_mechanism.h"
+#include "robodyn/model/urdf_writer.h"
+
+namespace {
+
+struct ConvertOptions {
+  std::string input, output;
+  bool keep_fixed = false, json = false;
+};
+
+void setup_convert(CLI::App& app) {
+  static ConvertOptions o;
+  auto* cmd = app.add_subcommand("convert", "Read a URDF and write it back (fixed joints merged)");
+  cmd->add_option("input", o.input, "URDF file to read")->required();
+  cmd->add_option("output", o.output, "URDF file to write")->required();
+  cmd->add_flag("--keep-fixed-joints", o.keep_fixed, "Do not merge fixed joints");
+  cmd->add_flag("--json", o.json, "Print one JSON document");
+  cmd->callback([] {
+    // Read with a floating root so the root link stays a body (not merged into the world);
+    // the writer leaves that reader-made root joint out, as the original file had it.
+    const robodyn::Mechanism m =
+        robodyn::mechanism_from_urdf(o.input, {.floating = true, .merge_fixed_joints = !o.keep_fixed});
+    robodyn::write_urdf(m, o.output);
+    if (o.json) {
+      std::cout << nlohmann::json{{"input", o.input}, {"output", o.output}, {"bodies", m.num_bodies()},
+                                  {"joints", m.num_joints()}, {"loop_joints", m.loop_joints().size()},
+                                  {"nq", m.nq()}, {"nv", m.nv()}}.dump(2) << "\n";
+    } else {
+      std::cout << "wrote " << o.output << ": " << m.num_bodies() - 1 << " links, " << m.num_joints() - 1
+                << " joints, " << m.loop_joints().size() << " loop joints\n";
+    }
+  });
+}
+
+const robodyn::cli::RegisterCommand reg{"convert", &setup_convert};
+
+}  // namespace
