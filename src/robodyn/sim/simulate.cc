@@ -69,7 +69,13 @@ SimulationResult<T> simulate(MechanismState<T>& state, double final_time, Contro
 
   SimulationResult<T> out;
   Trajectory<T>& traj = out.trajectory;
-  const double sample = options.sample_interval;
+  // Fixed-step methods sample at the nearest whole number of steps, so that samples never cut
+  // a step short (a shortened step is a different, possibly less stable, discretization).
+  double sample = options.sample_interval;
+  if (sample > 0 && options.integrator != IntegratorKind::dormand_prince) {
+    const double dt = options.integrator_options.dt;
+    sample = std::max(1.0, std::round(sample / dt)) * dt;
+  }
   if (options.record && sample > 0) {
     const std::size_t n = static_cast<std::size_t>(final_time / sample) + 2;
     traj.t.reserve(n);

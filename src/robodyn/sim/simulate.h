@@ -2,7 +2,8 @@
 // to `final_time`, sampling a trajectory (t, q, v, s) at a fixed interval (RBD.jl's simulate,
 // RigidBodySim.jl's ODEProblem + solve + callbacks).
 //  - Steps are shortened to land exactly on samples and on a PeriodicController's ticks
-//    t_k = k·Δt < final_time, so a digital controller ticks exactly once per period.
+//    t_k = k·Δt < final_time, so a digital controller ticks exactly once per period. With a
+//    fixed-step method the sample interval is rounded to a whole number of steps.
 //  - After every accepted step: friction states of pairs out of contact are reset; with
 //    rk4/dopri5, quaternions further than 1e-10 from unit norm are renormalized.
 //  - A non-finite state or a speed above max_speed stops the run with status `diverged` and a

@@ -1,0 +1,144 @@
+// `robodyn simulate <urdf>`: simulates a robot with soft contact on flat ground under no
+// control or a PD hold of its nominal pose (with the stance feed-forward), and prints a
+// summary: steps, real-time factor, energy change, CoM height range, foot slip, status.
+#include <unistd.h>
+
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "apps/robodyn/command_registry.h"
+#include "robodyn/dynamics/momentum.h"
+#include "robodyn/model/urdf_mechanism.h"
+#include "robodyn/sim/sim.h"
+
+namespace {
+
+using namespace robodyn;
+using json = nlohmann::json;
+
+struct SimulateOptions {
+  std::string urdf;
+  double duration = 10.0;
+  double dt = 3e-3;
+  std::string integrator = "rk4";
+  std::string controller = "none";
+  bool ground = false;
+  bool floating = false;
+  std::string record;
+  double sample = 0.01;
+  double realtime = 0.0;
+  double abs_tol = 1e-4, rel_tol = 1e-4;
+  bool json = false;
+};
+
+double energy(MechanismState<double>& s) { return kinetic_energy(s) + gravitational_potential_energy(s); }
+
+void run_simulate(const SimulateOptions& o) {
+  const bool floating = o.floating || o.ground;
+  const Mechanism m = mechanism_from_urdf(o.urdf, {.floating = floating});
+  std::optional<SoftContact> contact;
+  if (o.ground) {
+    auto points = contact_points_from_collisions(m);
+    if (points.empty())
+      throw Error(o.urdf + ": --ground needs contact points, but the model has no zero-radius collision spheres");
+    contact.emplace(m, std::move(points), std::vector<HalfSpace>{HalfSpace::ground()}, atlas_contact_model());
+  }
+  MechanismState<double> state(m);
+  const int atlas_joints = set_atlas_nominal_configuration(state);
+  if (atlas_joints == 0) state.set_zero();
+  if (contact) {
+    state.resize_s(contact->num_states());
+    place_on_ground(state, *contact);
+  }
+  std::unique_ptr<PdHoldController> pd;
+  if (o.controller == "pd-hold") pd = std::make_unique<PdHoldController>(make_pd_hold(state, contact ? &*contact : nullptr));
+  else if (o.controller != "none") throw Error("--controller '" + o.controller + "'; expected none or pd-hold");
+
+  SimulationOptions<double> options;
+  options.integrator = integrator_kind_from_name(o.integrator);
+  options.integrator_options.dt = o.dt;
+  options.integrator_options.abs_tol = o.abs_tol;
+  options.integrator_options.rel_tol = o.rel_tol;
+  options.contact = contact ? &*contact : nullptr;
+  options.sample_interval = o.sample;
+  options.record = false;
+  options.realtime_rate = o.realtime;
+  std::unique_ptr<TrajectoryWriter> writer;
+  if (!o.record.empty()) writer = std::make_unique<TrajectoryWriter>(o.record, m, static_cast<int>(state.s().size()));
+  StandingMonitor monitor(state, options.contact);
+  const double e0 = energy(state);
+  const bool progress = isatty(STDERR_FILENO) && !o.json;
+  auto last_print = std::chrono::steady_clock::now();
+  options.on_sample = [&](double t, MechanismState<double>& s) {
+    monitor.update(s);
+    if (writer) writer->write(t, s.q(), s.v(), s.s());
+    if (progress && std::chrono::steady_clock::now() - last_print > std::chrono::milliseconds(250)) {
+      last_print = std::chrono::steady_clock::now();
+      const int filled = static_cast<int>(40 * t / std::max(o.duration, 1e-12));
+      std::cerr << "\r[" << std::string(filled, '#') << std::string(40 - filled, ' ') << "] " << std::fixed
+                << std::setprecision(2) << t << " / " << o.duration << " s" << std::flush;
+    }
+    return true;
+  };
+  const auto result = simulate<double>(state, o.duration, pd.get(), options);
+  if (progress) std::cerr << "\r" << std::string(64, ' ') << "\r";
+  const double rtf = result.wall_time > 0 ? result.final_time / result.wall_time : 0.0;
+  const double drift = energy(state) - e0;
+  json doc = {{"urdf", o.urdf}, {"integrator", integrator_name(options.integrator)}, {"dt", o.dt},
+              {"controller", o.controller}, {"ground", o.ground},
+              {"contact_points", contact ? contact->points().size() : 0}, {"final_time", result.final_time},
+              {"steps", result.steps}, {"rejected_steps", result.rejected_steps},
+              {"evaluations", result.evaluations}, {"wall_time", result.wall_time}, {"real_time_factor", rtf},
+              {"energy_drift", drift}, {"com_height_min", monitor.com_height_min()},
+              {"com_height_max", monitor.com_height_max()}, {"com_max_deviation", monitor.com_max_deviation()},
+              {"max_foot_slip", monitor.max_foot_slip()}, {"status", simulation_status_name(result.status)},
+              {"message", result.message}};
+  if (!o.record.empty()) doc["record"] = o.record;
+  if (o.json) {
+    std::cout << doc.dump(2) << "\n";
+  } else {
+    std::cout << std::setprecision(6) << m.name() << ": simulated " << result.final_time << " s with "
+              << integrator_name(options.integrator) << " (dt " << o.dt << " s), controller " << o.controller
+              << (contact ? ", ground with " + std::to_string(contact->points().size()) + " contact points" : "")
+              << "\n  steps " << result.steps << " (" << result.evaluations << " dynamics evaluations"
+              << (result.rejected_steps ? ", " + std::to_string(result.rejected_steps) + " rejected" : "")
+              << "), wall time " << result.wall_time << " s, real-time factor " << rtf << "x\n  energy change "
+              << drift << " J, CoM height " << monitor.com_height_min() << " .. " << monitor.com_height_max()
+              << " m (largest deviation " << monitor.com_max_deviation() << " m), max foot slip "
+              << monitor.max_foot_slip() << " m\n  status " << simulation_status_name(result.status) << "\n";
+    if (writer) std::cout << "  recorded to " << o.record << "\n";
+  }
+  if (!result.ok()) throw Error(result.message);
+}
+
+void setup_simulate(CLI::App& app) {
+  static SimulateOptions o;
+  auto* cmd = app.add_subcommand("simulate", "Simulate a robot with soft ground contact and an optional PD hold");
+  cmd->add_option("urdf", o.urdf, "URDF file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--duration", o.duration, "Simulated time [s]")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--dt", o.dt, "Step [s] (first trial step for dopri5)")->check(CLI::PositiveNumber);
+  cmd->add_option("--integrator", o.integrator, "rk4, mk4 (Munthe-Kaas RK4) or dopri5 (adaptive)");
+  cmd->add_option("--controller", o.controller, "none or pd-hold (nominal pose + gravity feed-forward)");
+  cmd->add_flag("--ground", o.ground, "Flat ground z = 0 with the model's zero-radius collision spheres (implies --floating)");
+  cmd->add_flag("--floating", o.floating, "Attach the root link by a floating joint");
+  cmd->add_option("--record", o.record, "Write the trajectory: FILE.csv (CSV) or any other name (JSON lines)");
+  cmd->add_option("--sample", o.sample, "Sampling interval of the record and the summary [s]")->check(CLI::PositiveNumber);
+  cmd->add_option("--realtime", o.realtime, "Pace to this multiple of real time (1 = real time; 0 = as fast as possible)")
+      ->expected(0, 1)
+      ->default_str("0");
+  cmd->add_option("--abs-tol", o.abs_tol, "dopri5 absolute tolerance")->check(CLI::PositiveNumber);
+  cmd->add_option("--rel-tol", o.rel_tol, "dopri5 relative tolerance")->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--json", o.json, "Print the summary as one JSON document");
+  cmd->callback([cmd] {
+    if (cmd->count("--realtime") && o.realtime == 0.0) o.realtime = 1.0;
+    run_simulate(o);
+  });
+}
+
+const robodyn::cli::RegisterCommand reg{"simulate", &setup_simulate};
+
+}  // namespace

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# `robodyn simulate` as a user runs it: Atlas standing summary as JSON, recording and reading
+# back the CSV header, and one-line errors with a non-zero exit.
+set -euo pipefail
+robodyn=$1
+models=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+out=$("$robodyn" simulate "$models/atlas/atlas.urdf" --ground --controller pd-hold --duration 1 --json --record "$tmp/atlas.csv")
+grep -q '"status": "completed"' <<<"$out" || fail "status: $out"
+grep -q '"contact_points": 12' <<<"$out" || fail "contact points: $out"
+grep -q '"steps": 334' <<<"$out" || fail "1 s at 3 ms is 334 steps: $out"
+head -1 "$tmp/atlas.csv" | grep -q '^t,q:pelvis_to_world_qw,' || fail "CSV header: $(head -c 200 "$tmp/atlas.csv")"
+# 1 s sampled every 10 ms at a 3 ms step: samples every 9 ms (rounded to whole steps) → 112 + header
+lines=$(wc -l <"$tmp/atlas.csv")
+[[ $lines -ge 100 && $lines -le 130 ]] || fail "CSV has $lines lines"
+
+"$robodyn" simulate "$models/rbd_test_urdf/Acrobot.urdf" --duration 0.5 --integrator mk4 --dt 1e-3 \
+  --record "$tmp/acrobot.jsonl" | grep -q "status completed" || fail "acrobot run"
+head -1 "$tmp/acrobot.jsonl" | grep -q '"format":"robodyn-trajectory"' || fail "JSON-lines header"
+
+if err=$("$robodyn" simulate "$models/rbd_test_urdf/Acrobot.urdf" --integrator euler 2>&1); then fail "bad integrator accepted"; fi
+grep -q "unknown integrator 'euler'; expected rk4" <<<"$err" || fail "message: $err"
+[[ $(wc -l <<<"$err") -eq 1 ]] || fail "error is not one line: $err"
+echo "simulate CLI OK"
