@@ -134,9 +134,15 @@ TEST(VizServer, RejectsNonGetAndOversizedRequests) {
   // 100 kB of headers: the server answers 413 after its 16 kB limit and closes. The reply can
   // be lost to the TCP reset of the unread rest, so only a reply that arrives is checked.
   const std::string big = raw("GET / HTTP/1.1\r\nHost: x\r\nX-Big: " + std::string(100000, 'a') + "\r\n\r\n");
-  if (!big.empty()) EXPECT_NE(big.find("413"), std::string::npos) << big;
+  if (!big.empty()) {
+    EXPECT_NE(big.find("413"), std::string::npos) << big;
+  }
   EXPECT_TRUE(eventually([&] { return log.count("bad HTTP request") >= 1; }));
-  EXPECT_NE(raw("NOT HTTP AT ALL\r\n\r\n").find("400"), std::string::npos);
+  const std::string garbage = raw("NOT HTTP AT ALL\r\n\r\n");  // same caveat as above
+  if (!garbage.empty()) {
+    EXPECT_NE(garbage.find("400"), std::string::npos) << garbage;
+  }
+  EXPECT_TRUE(eventually([&] { return log.count("bad HTTP request") >= 2; }));
   EXPECT_EQ(http_get(v.port(), "/").status, 200);  // still serving
 }
 
