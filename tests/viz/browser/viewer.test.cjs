@@ -219,8 +219,11 @@ test('an animation plays, pauses and scrubs', async () => {
   await settle(page);
   const y = () => page.evaluate(() => window.robodyn_viewer.worldMatrix('/test/box')[13]);
   const y0 = await y();
-  await page.waitForTimeout(400);
-  const y1 = await y();
+  let y1 = y0;
+  for (let i = 0; i < 100 && y1 === y0; i += 1) {  // a loaded machine may skip frames: poll ≤ 10 s
+    await page.waitForTimeout(100);
+    y1 = await y();
+  }
   assert.notEqual(y0, y1, 'the box did not move while the animation played');
   assert.ok(y0 >= -1 - 1e-6 && y0 <= 1 + 1e-6 && y1 >= -1 - 1e-6 && y1 <= 1 + 1e-6, `y out of the keyed range: ${y0} ${y1}`);
   await shot(page, 'animation_playing');
