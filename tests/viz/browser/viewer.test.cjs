@@ -342,8 +342,8 @@ test('the static HTML export replays the scene offline', async () => {
   await page.goto(`file://${file}`);
   await page.waitForFunction(() => window.robodyn_viewer !== undefined);
   assert.equal(await page.evaluate(() => window.robodyn_viewer.hasPath('/test/stl')), true);
-  await page.waitForFunction(() => document.querySelector('canvas') !== null);
-  await page.waitForTimeout(300);
+  // Drawn at least once after the whole (synchronous) replay.
+  await page.waitForFunction(() => window.robodyn_viewer.framesRendered > 0, null, { timeout: 30000 });
   const n = await shot(page, 'static_export');
   assert.ok(n.red > 2000 && n.green > 1500 && n.blue > 1500, `static export colours: ${JSON.stringify(n)}`);
   assert.equal(sockets, 0, 'the static page opened a WebSocket');
