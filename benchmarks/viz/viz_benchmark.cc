@@ -118,7 +118,9 @@ void latency(benchmark::State& state) {
   std::vector<steady_clock::time_point> sent(static_cast<std::size_t>(ticks));
   std::vector<std::uint64_t> ids(static_cast<std::size_t>(ticks));
   std::vector<double> ms(static_cast<std::size_t>(ticks));
+  double elapsed_s = 0;
   for (auto _ : state) {
+    const auto run_start = steady_clock::now();
     std::atomic<int> published{0};
     bool ok = true;
     std::thread waiter([&] {
@@ -143,12 +145,15 @@ void latency(benchmark::State& state) {
       published.store(k + 1);
     }
     waiter.join();
+    elapsed_s = duration<double>(steady_clock::now() - run_start).count();
     if (!ok) state.SkipWithError("a marker timed out");
   }
   state.counters["median_ms"] = percentile(ms, 0.5);
   state.counters["p99_ms"] = percentile(ms, 0.99);
   state.counters["max_ms"] = percentile(ms, 1.0);
   state.counters["ticks"] = ticks;
+  // Messages (poses and markers) the browser got through per second, over the whole run.
+  state.counters["msgs_per_s"] = ticks * (kBodies + 1) / elapsed_s;
 }
 // (period µs, ticks): 60 Hz for 10 s, 1 kHz for 5 s.
 BENCHMARK(latency)->Name("latency/60Hz")->Args({16667, 600})->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
