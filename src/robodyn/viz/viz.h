@@ -11,6 +11,12 @@
 //   mesh_object, points_object, line_object, mesh_file_object             (geometry.h)
 // Animation
 //   Animation, AnimationOptions, LoopMode                                  (animation.h)
+// Controls in the page's panel
+//   Visualizer::add_slider / slider_value / add_button / button_clicks,
+//   VisualizerOptions::on_control                                          (visualizer.h)
+// Robots (needs model + dynamics; include it yourself)
+//   MechanismVisualizer: URDF visuals, set_configuration, animation
+//                                                       (mechanism_visualizer.h)
 // Protocol (for programs that build commands themselves, and tests)
 //   Value, TypedArray, encode, decode                                      (value.h)
 //   set_object_command, set_transform_command, delete_command,
