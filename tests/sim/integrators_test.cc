@@ -248,3 +248,38 @@ TEST(Simulate, DualScalarMatchesDouble) {
 
 }  // namespace
 }  // namespace robodyn
+
+namespace robodyn {
+namespace {
+
+TEST(DormandPrince, DenseOutputSamplesWithoutShorteningSteps) {
+  const Mechanism m = mechanism_from_urdf(std::string(ROBODYN_MODELS_DIR) + "/rbd_test_urdf/Acrobot.urdf");
+  MechanismState<double> adaptive(m), reference(m);
+  adaptive.mutable_q() << 0.4, 0.5;
+  reference.mutable_q() << 0.4, 0.5;
+  SimulationOptions<double> o;
+  o.integrator = IntegratorKind::dormand_prince;
+  o.integrator_options.abs_tol = o.integrator_options.rel_tol = 1e-9;
+  o.sample_interval = 1e-3;
+  const auto a = simulate<double>(adaptive, 2.0, nullptr, o);
+  SimulationOptions<double> r;  // Munthe-Kaas RK4 at 1e-4: error ~1e-12, a reference here
+  r.integrator_options.dt = 1e-4;
+  r.sample_interval = 1e-3;
+  const auto b = simulate<double>(reference, 2.0, nullptr, r);
+  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  EXPECT_LT(a.steps, a.trajectory.size() / 2);  // samples every 1 ms, steps far longer
+  double worst = 0;
+  for (int i = 0; i < a.trajectory.size(); ++i) {
+    EXPECT_NEAR(a.trajectory.t[i], b.trajectory.t[i], 1e-12);
+    worst = std::max(worst, (a.trajectory.q[i] - b.trajectory.q[i]).cwiseAbs().maxCoeff());
+  }
+  // Cubic Hermite interpolation errs by ≤ h⁴/384 · max|q⁽⁴⁾|: with steps of ~10 ms and
+  // |q⁽⁴⁾| ≲ 1e4 rad/s⁴ on this swinging double pendulum that is ≲ 3e-7 rad, plus the
+  // 1e-9-tolerance integration error accumulated over 2 s; 1e-5 rad bounds both.
+  EXPECT_LT(worst, 1e-5);
+  RecordProperty("worst_dense_error", ::testing::PrintToString(worst));
+}
+
+}  // namespace
+}  // namespace robodyn

@@ -30,8 +30,7 @@ DormandPrince54Integrator<T>::DormandPrince54Integrator(MechanismOde<T>& ode, co
         options.max_step >= options.min_step))
     throw Error("Dormand-Prince: expected abs_tol > 0, rel_tol >= 0, dt > 0, 0 < min_step <= max_step");
   for (VecX<T>& k : k_) k.setZero(ode.nx());
-  y_.setZero(ode.nx());
-  x5_.setZero(ode.nx());
+  for (VecX<T>* v : {&y_, &x5_, &x0_, &f0_, &x1_}) v->setZero(ode.nx());
 }
 
 template <typename T>
@@ -74,7 +73,12 @@ double DormandPrince54Integrator<T>::step(double t, VecX<T>& x, double h_max) {
     }
     const double err = finite ? std::sqrt(sum / std::max(1, n)) : INFINITY;
     if (err <= 1.0) {
+      x0_ = x;
+      f0_ = k_[0];
       x = y_;
+      x1_ = y_;
+      t0_ = t;
+      h_last_ = h;
       std::swap(k_[0], k_[6]);  // FSAL: f(t + h, x₁) is the next step's first stage
       const double factor = err > 0 ? std::clamp(0.9 * std::pow(err, -0.2), 0.2, 5.0) : 5.0;
       // A step shortened to land on a tick or sample says nothing about the next one.
@@ -86,6 +90,14 @@ double DormandPrince54Integrator<T>::step(double t, VecX<T>& x, double h_max) {
     h_ = h * (std::isfinite(err) ? std::clamp(0.9 * std::pow(err, -0.2), 0.2, 1.0) : 0.2);
     if (h_ < options_.min_step) return 0.0;
   }
+}
+
+template <typename T>
+void DormandPrince54Integrator<T>::interpolate(double t, VecX<T>& x) const {
+  const double th = h_last_ > 0 ? (t - t0_) / h_last_ : 1.0;
+  const double th2 = th * th, th3 = th2 * th;
+  const double h00 = 2 * th3 - 3 * th2 + 1, h10 = th3 - 2 * th2 + th, h01 = -2 * th3 + 3 * th2, h11 = th3 - th2;
+  x = h00 * x0_ + (h10 * h_last_) * f0_ + h01 * x1_ + (h11 * h_last_) * k_[0];
 }
 
 template class DormandPrince54Integrator<double>;

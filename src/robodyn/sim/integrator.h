@@ -41,6 +41,10 @@ class Integrator {
   /// Drops derivatives cached from the previous step (call after changing x or the
   /// controller's output between steps).
   virtual void invalidate() {}
+  /// Dense output: whether interpolate() can evaluate x anywhere within the last step.
+  virtual bool has_dense_output() const { return false; }
+  /// x at time t within the last step [t₀, t₀ + h] (has_dense_output() only).
+  virtual void interpolate(double /*t*/, VecX<T>& /*x*/) const {}
   /// Steps rejected by the error control so far (adaptive methods).
   virtual long rejected_steps() const { return 0; }
   MechanismOde<T>& ode() { return *ode_; }

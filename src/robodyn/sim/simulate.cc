@@ -86,20 +86,23 @@ SimulationResult<T> simulate(MechanismState<T>& state, double final_time, Contro
   const auto wall0 = std::chrono::steady_clock::now();
   double t = 0.0;
   bool stopped = false;
-  auto record = [&](double time) {
+  auto record = [&](double time, const VecX<T>& xs) {
     if (options.record) {
       traj.t.push_back(time);
-      traj.q.push_back(x.head(nq));
-      traj.v.push_back(x.segment(nq, nv));
-      traj.s.push_back(x.tail(ns));
+      traj.q.push_back(xs.head(nq));
+      traj.v.push_back(xs.segment(nq, nv));
+      traj.s.push_back(xs.tail(ns));
     }
     if (options.on_sample) {
-      state.set_q(x.head(nq));
-      state.set_v(x.segment(nq, nv));
-      state.set_s(x.tail(ns));
+      state.set_q(xs.head(nq));
+      state.set_v(xs.segment(nq, nv));
+      state.set_s(xs.tail(ns));
       if (!options.on_sample(time, state)) stopped = true;
     }
   };
+  // With dense output the samples are interpolated and do not shorten the steps.
+  const bool dense = sample > 0 && integrator->has_dense_output();
+  VecX<T> x_dense(ode.nx());
   const double period = controller ? controller->period() : 0.0;
   long next_tick = 0, next_sample = 1;
   auto tick = [&](double time) {
@@ -109,14 +112,14 @@ SimulationResult<T> simulate(MechanismState<T>& state, double final_time, Contro
     ++out.controller_ticks;
     ++next_tick;
   };
-  record(0.0);
+  record(0.0, x);
   const double eps = 1e-12 * (1.0 + final_time);
   if (period > 0 && final_time > eps) tick(0.0);
   const bool may_renormalize = options.renormalize_quaternions && options.integrator != IntegratorKind::munthe_kaas4;
   while (!stopped && t < final_time - eps) {
     double target = final_time;
     if (period > 0) target = std::min(target, next_tick * period);
-    if (sample > 0) target = std::min(target, next_sample * sample);
+    if (sample > 0 && !dense) target = std::min(target, next_sample * sample);
     x_prev = x;
     const double h = integrator->step(t, x, target - t);
     if (h <= 0) {
@@ -156,8 +159,15 @@ SimulationResult<T> simulate(MechanismState<T>& state, double final_time, Contro
     t = t_new;
     ++out.steps;
     if (period > 0 && t >= next_tick * period - eps && t < final_time - eps) tick(t);
-    if (sample == 0 || t >= next_sample * sample - eps) {
-      record(t);
+    if (dense) {
+      for (; !stopped && next_sample * sample <= t + eps; ++next_sample) {
+        const double ts = std::min(next_sample * sample, t);
+        integrator->interpolate(ts, x_dense);
+        if (may_renormalize || options.integrator == IntegratorKind::munthe_kaas4) renormalize(m, x_dense);
+        record(ts, x_dense);
+      }
+    } else if (sample == 0 || t >= next_sample * sample - eps) {
+      record(t, x);
       if (sample > 0) ++next_sample;
     }
     if (options.realtime_rate > 0) {
