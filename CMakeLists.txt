@@ -22,7 +22,8 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# Designated initializers ({.floating = true}) leave the other fields at their defaults on purpose.
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
 if(ROBODYN_NATIVE)
   add_compile_options(-march=native)
 endif()

@@ -70,7 +70,9 @@ TEST(Rotation, So3ExpLogRoundTripIncludingSmallAndNearPi) {
     const Mat3<double> R = so3_exp(phi);
     EXPECT_LT((R * R.transpose() - Mat3<double>::Identity()).norm(), kTol);
     EXPECT_LT((so3_exp(so3_log(R)) - R).norm(), 1e-9) << phi.transpose();  // near π: sqrt conditioning
-    if (phi.norm() < M_PI - 1e-6) EXPECT_LT((so3_log(R) - phi).norm(), 1e-9);
+    if (phi.norm() < M_PI - 1e-6) {
+      EXPECT_LT((so3_log(R) - phi).norm(), 1e-9);
+    }
   }
 }
 
