@@ -325,9 +325,10 @@ TEST(VizSceneTree, KeepsLastMessagePerSlotAndReplaysInOrder) {
   tree.remove("/a");
   EXPECT_FALSE(tree.has_path("/a"));
   EXPECT_TRUE(tree.has_path("/b"));
-  tree.remove("/");
+  EXPECT_EQ(tree.replay().size(), 3u);  // T b 2, the animation and the target remain
+  tree.remove("/");  // everything, animation and camera target included
   EXPECT_FALSE(tree.has_path("/b"));
-  EXPECT_EQ(tree.replay().size(), 2u);  // animation and target are not nodes
+  EXPECT_TRUE(tree.replay().empty());
 }
 
 TEST(VizBase64, RoundTripAndRejectsBadInput) {

@@ -34,8 +34,10 @@ void SceneTree::set_property(std::string_view path, std::string_view property, M
 
 void SceneTree::remove(std::string_view path) {
   const auto pieces = split_path(path);
-  if (pieces.empty()) {
+  if (pieces.empty()) {  // everything: the browser resets its scene (camera included) too
     root_ = std::make_unique<Node>();
+    animation_.reset();
+    target_.reset();
     return;
   }
   Node* n = root_.get();

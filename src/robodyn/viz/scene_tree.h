@@ -24,7 +24,8 @@ class SceneTree {
   void set_object(std::string_view path, Message m);
   void set_transform(std::string_view path, Message m);
   void set_property(std::string_view path, std::string_view property, Message m);
-  /// Removes the node and its subtree; "/" empties the whole tree.
+  /// Removes the node and its subtree; "/" empties the whole tree, animation and camera
+  /// target included.
   void remove(std::string_view path);
   void set_animation(Message m) { animation_ = std::move(m); }
   void set_camera_target(Message m) { target_ = std::move(m); }

@@ -77,7 +77,8 @@ class Visualizer {
   void set_object(std::string_view path, const Geometry& geometry, const Material& material = {});
   /// The node's pose X_PN in its parent node (column-major 4x4, z-up, metres).
   void set_transform(std::string_view path, const Eigen::Matrix4d& X_PN);
-  /// Deletes the node and its subtree ("/" deletes everything the program added).
+  /// Deletes the node and its subtree ("/" deletes everything the program added, the
+  /// animation and camera target too; the page goes back to its default scene).
   void remove(std::string_view path);
   /// visible, color [r,g,b,a], opacity, position, quaternion [x,y,z,w], scale, or a dotted
   /// chain such as "material.wireframe".

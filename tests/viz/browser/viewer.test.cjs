@@ -349,3 +349,18 @@ test('the static HTML export replays the scene offline', async () => {
   assert.equal(sockets, 0, 'the static page opened a WebSocket');
   await page.close();
 });
+
+test('deleting "/" empties the page back to its default scene', async () => {
+  const page = await openPage(url);
+  await fixture.run('red_box');
+  await settle(page);
+  assert.equal(await page.evaluate(() => window.robodyn_viewer.hasPath('/test/box')), true);
+  await fixture.run('delete /');
+  await settle(page);
+  assert.equal(await page.evaluate(() => window.robodyn_viewer.hasPath('/test')), false);
+  assert.equal(await page.evaluate(() => window.robodyn_viewer.hasPath('/Grid')), true);
+  assert.deepEqual(await page.evaluate(() => window.robodyn_viewer.errors), []);
+  const n = await shot(page, 'deleted_root');
+  assert.ok(n.red < 20, `red pixels after deleting everything: ${n.red}`);
+  await page.close();
+});

@@ -117,11 +117,15 @@ export class Viewer {
 
   // Drops everything and rebuilds the defaults (a reconnecting browser gets a full replay).
   reset() {
+    this.panelControls.clear();
+    this.emit('controls');
+    this.resetScene();
+  }
+
+  resetScene() {
     this.stopAnimation();
     this.tree.clear();
     this.nodeCache.clear();
-    this.panelControls.clear();
-    this.emit('controls');
     this.background = { top: [0.95, 0.95, 1.0], bottom: [0.6, 0.62, 0.7], visible: true };
     this.createDefaultScene();
     this.treeChanged();
@@ -243,7 +247,10 @@ export class Viewer {
   }
 
   deletePath(path) {
-    if (splitPath(path).length === 0) throw new Error('refusing to delete the root');
+    if (splitPath(path).length === 0) {  // everything (as the server's tree does): start afresh
+      this.resetScene();
+      return;
+    }
     const node = this.tree.find(path, false);
     if (node) node.remove();
     this.nodeCache.clear();
