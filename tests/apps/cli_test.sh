@@ -51,9 +51,14 @@ expect_error 'missing.urdf' "$robodyn" dynamics "$tmp/missing.urdf" --state "$tm
 printf '<robot name="x">\n<link name="a"/>\n<joint name="j" type="wobbly"><parent link="a"/><child link="b"/></joint>\n</robot>\n' >"$tmp/bad.urdf"
 expect_error 'bad.urdf:3' "$robodyn" info "$tmp/bad.urdf"
 # convert: merged Atlas written and read back has the same coordinates.
-"$robodyn" convert "$models/atlas/atlas.urdf" "$tmp/atlas_merged.urdf" >/dev/null
+"$robodyn" convert "$models/atlas/atlas.urdf" "$tmp/atlas_merged.urdf" --merge-fixed-joints >/dev/null
 again=$("$robodyn" info "$tmp/atlas_merged.urdf" --floating --json --timing-samples 0)
 [[ $(json_get .nv <<<"$again") == 36 ]] || fail "converted Atlas nv"
 [[ "$(json_get .q_names <<<"$again")" == "$(json_get .q_names <<<"$info")" ]] || fail "converted Atlas coordinate names"
+"$robodyn" convert "$models/atlas/atlas.urdf" "$tmp/atlas_world.urdf" --floating >/dev/null
+world=$("$robodyn" info "$tmp/atlas_world.urdf" --json --timing-samples 0)
+[[ $(json_get .nq <<<"$world") == 37 ]] || fail "explicit floating joint from a world link"
+kept=$("$robodyn" convert "$models/atlas/atlas.urdf" "$tmp/atlas_kept.urdf" --json)
+[[ $(json_get .bodies <<<"$kept") == 71 ]] || fail "convert keeps fixed joints by default"
 expect_error 'cannot open' "$robodyn" convert "$models/atlas/atlas.urdf" "$tmp/no/such/dir/x.urdf"
 echo "cli_test: all checks passed"

@@ -1,5 +1,7 @@
-// `robodyn convert <in.urdf> <out.urdf>`: read a URDF into a Mechanism (merging fixed joints
-// unless told not to) and write it back as URDF — a normalized, merged copy of the model.
+// `robodyn convert <in.urdf> <out.urdf> [--merge-fixed-joints] [--floating]`: read a URDF into
+// a Mechanism and write it back: a normalized copy, optionally with fixed joints merged
+// (their links become frames, written back as massless links) and with the floating base
+// written out explicitly (a "world" link and a floating joint).
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -11,7 +13,7 @@ namespace {
 
 struct ConvertOptions {
   std::string input, output;
-  bool keep_fixed = false, json = false;
+  bool merge_fixed = false, floating = false, json = false;
 };
 
 void setup_convert(CLI::App& app) {
@@ -19,14 +21,16 @@ void setup_convert(CLI::App& app) {
   auto* cmd = app.add_subcommand("convert", "Read a URDF and write it back (fixed joints merged)");
   cmd->add_option("input", o.input, "URDF file to read")->required();
   cmd->add_option("output", o.output, "URDF file to write")->required();
-  cmd->add_flag("--keep-fixed-joints", o.keep_fixed, "Do not merge fixed joints");
+  cmd->add_flag("--merge-fixed-joints", o.merge_fixed, "Merge fixed joints into their parents");
+  cmd->add_flag("--floating", o.floating, "Write the root's floating joint from a 'world' link");
   cmd->add_flag("--json", o.json, "Print one JSON document");
   cmd->callback([] {
-    // Read with a floating root so the root link stays a body (not merged into the world);
-    // the writer leaves that reader-made root joint out, as the original file had it.
+    // Read with a floating root so the root link stays a body (never merged into the
+    // world); unless --floating, the writer leaves that reader-made root joint out, as the
+    // original file had it.
     const robodyn::Mechanism m =
-        robodyn::mechanism_from_urdf(o.input, {.floating = true, .merge_fixed_joints = !o.keep_fixed});
-    robodyn::write_urdf(m, o.output);
+        robodyn::mechanism_from_urdf(o.input, {.floating = true, .merge_fixed_joints = o.merge_fixed});
+    robodyn::write_urdf(m, o.output, {.include_root_joint = o.floating});
     if (o.json) {
       std::cout << nlohmann::json{{"input", o.input}, {"output", o.output}, {"bodies", m.num_bodies()},
                                   {"joints", m.num_joints()}, {"loop_joints", m.loop_joints().size()},
