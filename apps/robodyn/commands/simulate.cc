@@ -121,7 +121,7 @@ void setup_simulate(CLI::App& app) {
   cmd->add_option("urdf", o.urdf, "URDF file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--duration", o.duration, "Simulated time [s]")->check(CLI::NonNegativeNumber);
   cmd->add_option("--dt", o.dt, "Step [s] (first trial step for dopri5)")->check(CLI::PositiveNumber);
-  cmd->add_option("--integrator", o.integrator, "rk4, mk4 (Munthe-Kaas RK4) or dopri5 (adaptive)");
+  cmd->add_option("--integrator", o.integrator, "rk4, mk4 (Munthe-Kaas RK4), dopri5 (adaptive) or ros2 (stiff Rosenbrock)");
   cmd->add_option("--controller", o.controller, "none or pd-hold (nominal pose + gravity feed-forward)");
   cmd->add_flag("--ground", o.ground, "Flat ground z = 0 with the model's zero-radius collision spheres (implies --floating)");
   cmd->add_flag("--floating", o.floating, "Attach the root link by a floating joint");

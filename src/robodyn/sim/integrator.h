@@ -14,10 +14,12 @@ namespace robodyn {
 enum class IntegratorKind {
   rk4,            ///< classical fixed-step Runge–Kutta 4 on x (quaternions drift off |q| = 1)
   munthe_kaas4,   ///< Munthe-Kaas RK4 on the configuration manifold (quaternions stay unit)
-  dormand_prince  ///< adaptive Dormand–Prince 5(4) with abs/rel tolerances
+  dormand_prince,  ///< adaptive Dormand–Prince 5(4) with abs/rel tolerances
+  rosenbrock2      ///< stiff: linearly implicit ROS2 with an autodiff Jacobian (double only)
 };
 
-/// "rk4", "mk4" / "munthe-kaas", "dopri5" / "dormand-prince"; robodyn::Error otherwise.
+/// "rk4", "mk4" / "munthe-kaas", "dopri5" / "dormand-prince", "ros2" / "rosenbrock";
+/// robodyn::Error otherwise.
 IntegratorKind integrator_kind_from_name(const std::string& name);
 const char* integrator_name(IntegratorKind kind);
 

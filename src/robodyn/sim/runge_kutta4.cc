@@ -2,9 +2,12 @@
 // and Dual.
 #include "robodyn/sim/runge_kutta4.h"
 
+#include <type_traits>
+
 #include "robodyn/common/error.h"
 #include "robodyn/sim/dormand_prince.h"
 #include "robodyn/sim/munthe_kaas.h"
+#include "robodyn/sim/rosenbrock.h"
 
 namespace robodyn {
 
@@ -34,7 +37,9 @@ IntegratorKind integrator_kind_from_name(const std::string& name) {
   if (name == "rk4") return IntegratorKind::rk4;
   if (name == "mk4" || name == "munthe-kaas" || name == "munthe_kaas4") return IntegratorKind::munthe_kaas4;
   if (name == "dopri5" || name == "dormand-prince" || name == "adaptive") return IntegratorKind::dormand_prince;
-  throw Error("unknown integrator '" + name + "'; expected rk4, mk4 (Munthe-Kaas RK4) or dopri5 (adaptive)");
+  if (name == "ros2" || name == "rosenbrock") return IntegratorKind::rosenbrock2;
+  throw Error("unknown integrator '" + name +
+              "'; expected rk4, mk4 (Munthe-Kaas RK4), dopri5 (adaptive) or ros2 (stiff Rosenbrock)");
 }
 
 const char* integrator_name(IntegratorKind kind) {
@@ -42,6 +47,7 @@ const char* integrator_name(IntegratorKind kind) {
     case IntegratorKind::rk4: return "rk4";
     case IntegratorKind::munthe_kaas4: return "mk4";
     case IntegratorKind::dormand_prince: return "dopri5";
+    case IntegratorKind::rosenbrock2: return "ros2";
   }
   return "?";
 }
@@ -53,6 +59,9 @@ std::unique_ptr<Integrator<T>> make_integrator(IntegratorKind kind, MechanismOde
     case IntegratorKind::rk4: return std::make_unique<RungeKutta4Integrator<T>>(ode, options.dt);
     case IntegratorKind::munthe_kaas4: return std::make_unique<MuntheKaas4Integrator<T>>(ode, options.dt);
     case IntegratorKind::dormand_prince: return std::make_unique<DormandPrince54Integrator<T>>(ode, options);
+    case IntegratorKind::rosenbrock2:
+      if constexpr (std::is_same_v<T, double>) return std::make_unique<Rosenbrock2Integrator>(ode, options.dt);
+      else throw Error("the Rosenbrock integrator takes its Jacobian by autodiff and runs in double only");
   }
   throw Error("make_integrator: unknown integrator kind");
 }

@@ -2,7 +2,8 @@
 //
 // ODE:          MechanismOde<T> — x = [q; v; s] → ẋ with contact wrenches and a controller.
 // Controllers:  Controller<T>, FunctionController<T>, PeriodicController<T> (zero-order hold).
-// Integrators:  RungeKutta4Integrator, MuntheKaas4Integrator, DormandPrince54Integrator;
+// Integrators:  RungeKutta4Integrator, MuntheKaas4Integrator, DormandPrince54Integrator,
+//               Rosenbrock2Integrator (stiff, autodiff Jacobian);
 //               make_integrator(kind, ode, options), integrator_kind_from_name.
 // Standing:     PdHoldController, make_pd_hold (PD + stance feed-forward),
 //               set_atlas_nominal_configuration, place_on_ground.
@@ -16,6 +17,7 @@
 #include "robodyn/sim/integrator.h"
 #include "robodyn/sim/mechanism_ode.h"
 #include "robodyn/sim/munthe_kaas.h"
+#include "robodyn/sim/rosenbrock.h"
 #include "robodyn/sim/runge_kutta4.h"
 #include "robodyn/sim/simulate.h"
 #include "robodyn/sim/pd_hold.h"
