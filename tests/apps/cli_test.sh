@@ -61,4 +61,17 @@ world=$("$robodyn" info "$tmp/atlas_world.urdf" --json --timing-samples 0)
 kept=$("$robodyn" convert "$models/atlas/atlas.urdf" "$tmp/atlas_kept.urdf" --json)
 [[ $(json_get .bodies <<<"$kept") == 71 ]] || fail "convert keeps fixed joints by default"
 expect_error 'cannot open' "$robodyn" convert "$models/atlas/atlas.urdf" "$tmp/no/such/dir/x.urdf"
+# view: serves the page and its bundle on 127.0.0.1, then exits after --duration.
+"$robodyn" view "$models/atlas/atlas.urdf" --floating --port 0 --duration 20 --json >"$tmp/view.json" 2>/dev/null &
+view_pid=$!
+for _ in $(seq 100); do [[ -s $tmp/view.json ]] && break; sleep 0.1; done
+url=$(json_get .url <"$tmp/view.json" | tr -d '"')
+[[ $url == http://127.0.0.1:* ]] || fail "view URL '$url' is not on 127.0.0.1"
+node -e "
+(async () => {
+  const page = await (await fetch(process.argv[1])).text();
+  const js = await fetch(new URL('main.min.js', process.argv[1]));
+  if (!page.includes('main.min.js') || !js.ok || (await js.text()).length < 100000) process.exit(1);
+})().catch(() => process.exit(1));" "$url" || fail "view does not serve the page and bundle"
+kill "$view_pid" 2>/dev/null; wait "$view_pid" 2>/dev/null || true
 echo "cli_test: all checks passed"
