@@ -17,6 +17,12 @@ head -1 "$tmp/atlas.csv" | grep -q '^t,q:pelvis_to_world_qw,' || fail "CSV heade
 lines=$(wc -l <"$tmp/atlas.csv")
 [[ $lines -ge 100 && $lines -le 130 ]] || fail "CSV has $lines lines"
 
+# A 300 Hz digital controller under the adaptive integrator ticks exactly 300 times in 1 s.
+out=$("$robodyn" simulate "$models/atlas/atlas.urdf" --ground --controller pd-hold --duration 1 --integrator dopri5 \
+  --control-rate 300 --json)
+grep -q '"controller_ticks": 300,' <<<"$out" || fail "ticks: $out"
+grep -q '"status": "completed"' <<<"$out" || fail "dopri5 status: $out"
+
 "$robodyn" simulate "$models/rbd_test_urdf/Acrobot.urdf" --duration 0.5 --integrator mk4 --dt 1e-3 \
   --record "$tmp/acrobot.jsonl" | grep -q "status completed" || fail "acrobot run"
 head -1 "$tmp/acrobot.jsonl" | grep -q '"format":"robodyn-trajectory"' || fail "JSON-lines header"

@@ -31,6 +31,7 @@ struct SimulateOptions {
   std::string record;
   double sample = 0.01;
   double realtime = 0.0;
+  double control_rate = 0.0;
   double abs_tol = 1e-4, rel_tol = 1e-4;
   bool json = false;
 };
@@ -57,6 +58,10 @@ void run_simulate(const SimulateOptions& o) {
   std::unique_ptr<PdHoldController> pd;
   if (o.controller == "pd-hold") pd = std::make_unique<PdHoldController>(make_pd_hold(state, contact ? &*contact : nullptr));
   else if (o.controller != "none") throw Error("--controller '" + o.controller + "'; expected none or pd-hold");
+  // A digital controller: zero-order hold at --control-rate Hz.
+  std::unique_ptr<PeriodicController<double>> periodic;
+  if (pd && o.control_rate > 0) periodic = std::make_unique<PeriodicController<double>>(1.0 / o.control_rate, *pd, m.nv());
+  Controller<double>* controller = periodic ? static_cast<Controller<double>*>(periodic.get()) : pd.get();
 
   SimulationOptions<double> options;
   options.integrator = integrator_kind_from_name(o.integrator);
@@ -84,12 +89,13 @@ void run_simulate(const SimulateOptions& o) {
     }
     return true;
   };
-  const auto result = simulate<double>(state, o.duration, pd.get(), options);
+  const auto result = simulate<double>(state, o.duration, controller, options);
   if (progress) std::cerr << "\r" << std::string(64, ' ') << "\r";
   const double rtf = result.wall_time > 0 ? result.final_time / result.wall_time : 0.0;
   const double drift = energy(state) - e0;
   json doc = {{"urdf", o.urdf}, {"integrator", integrator_name(options.integrator)}, {"dt", o.dt},
-              {"controller", o.controller}, {"ground", o.ground},
+              {"controller", o.controller}, {"control_rate", o.control_rate},
+              {"controller_ticks", result.controller_ticks}, {"ground", o.ground},
               {"contact_points", contact ? contact->points().size() : 0}, {"final_time", result.final_time},
               {"steps", result.steps}, {"rejected_steps", result.rejected_steps},
               {"evaluations", result.evaluations}, {"wall_time", result.wall_time}, {"real_time_factor", rtf},
@@ -103,6 +109,7 @@ void run_simulate(const SimulateOptions& o) {
   } else {
     std::cout << std::setprecision(6) << m.name() << ": simulated " << result.final_time << " s with "
               << integrator_name(options.integrator) << " (dt " << o.dt << " s), controller " << o.controller
+              << (periodic ? " at " + std::to_string(static_cast<int>(o.control_rate)) + " Hz" : std::string())
               << (contact ? ", ground with " + std::to_string(contact->points().size()) + " contact points" : "")
               << "\n  steps " << result.steps << " (" << result.evaluations << " dynamics evaluations"
               << (result.rejected_steps ? ", " + std::to_string(result.rejected_steps) + " rejected" : "")
@@ -123,6 +130,8 @@ void setup_simulate(CLI::App& app) {
   cmd->add_option("--dt", o.dt, "Step [s] (first trial step for dopri5)")->check(CLI::PositiveNumber);
   cmd->add_option("--integrator", o.integrator, "rk4, mk4 (Munthe-Kaas RK4), dopri5 (adaptive) or ros2 (stiff Rosenbrock)");
   cmd->add_option("--controller", o.controller, "none or pd-hold (nominal pose + gravity feed-forward)");
+  cmd->add_option("--control-rate", o.control_rate, "Run the controller digitally at this rate [Hz] (0: continuous)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--ground", o.ground, "Flat ground z = 0 with the model's zero-radius collision spheres (implies --floating)");
   cmd->add_flag("--floating", o.floating, "Attach the root link by a floating joint");
   cmd->add_option("--record", o.record, "Write the trajectory: FILE.csv (CSV) or any other name (JSON lines)");
