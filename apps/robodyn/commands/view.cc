@@ -46,6 +46,16 @@ void run_view(const ViewOptions& o) {
   viz::Visualizer vis(vo);
   viz::MechanismVisualizer robot(m, vis, "/" + m.name());
   for (const auto& w : robot.warnings()) std::cerr << "warning: " << w << "\n";
+  // Frame the robot: look at the centre of its body origins from a distance set by their spread.
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
+  for (int b = 1; b < m.num_bodies(); ++b) {
+    lo = lo.cwiseMin(state.X_WB(b).p);
+    hi = hi.cwiseMax(state.X_WB(b).p);
+  }
+  const Eigen::Vector3d centre = m.num_bodies() > 1 ? Eigen::Vector3d((lo + hi) / 2) : Eigen::Vector3d::Zero();
+  const double size = std::max(0.5, m.num_bodies() > 1 ? (hi - lo).norm() : 1.0);
+  vis.set_camera_target({centre.x(), centre.y(), centre.z()});
+  vis.set_camera_position({centre.x() + 1.6 * size, centre.y() + 0.8 * size, centre.z() + 0.4 * size});
   {
     std::lock_guard lock(mutex);
     robot.set_configuration(state);
