@@ -8,6 +8,7 @@
 
 #include "allocation_counter.h"
 #include "robodyn/dynamics/momentum.h"
+#include "robodyn/model/mechanism_builder.h"
 #include "robodyn/model/random_mechanism.h"
 #include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/sim/sim.h"
@@ -279,6 +280,59 @@ TEST(DormandPrince, DenseOutputSamplesWithoutShorteningSteps) {
   // 1e-9-tolerance integration error accumulated over 2 s; 1e-5 rad bounds both.
   EXPECT_LT(worst, 1e-5);
   RecordProperty("worst_dense_error", ::testing::PrintToString(worst));
+}
+
+}  // namespace
+}  // namespace robodyn
+
+namespace robodyn {
+namespace {
+
+TEST(Momentum, AllSixComponentsConservedInZeroGravity) {
+  // A floating body with a two-link arm (revolute about y, then x), no gravity: no external
+  // wrench, so the whole spatial momentum about the world origin is constant.
+  MechanismBuilder b("arm");
+  b.set_gravity(Vec3<double>::Zero());
+  const auto inertia = [](double m) {
+    return SpatialInertia<double>::from_com(m, Vec3<double>(0.1, 0.0, 0.2), Vec3<double>(0.02, 0.03, 0.04).asDiagonal());
+  };
+  const BodyId base = b.add_body("base", inertia(3.0));
+  const BodyId upper = b.add_body("upper", inertia(1.0));
+  const BodyId lower = b.add_body("lower", inertia(0.5));
+  JointSpec j;
+  j.name = "base_to_world";
+  j.type = JointType::floating;
+  j.child = base;
+  b.add_joint(j);
+  j = JointSpec{};
+  j.name = "shoulder";
+  j.parent = base;
+  j.child = upper;
+  j.axis = Vec3<double>::UnitY();
+  j.X_PJ.p = Vec3<double>(0.2, 0.1, 0.0);
+  b.add_joint(j);
+  j.name = "elbow";
+  j.parent = upper;
+  j.child = lower;
+  j.axis = Vec3<double>::UnitX();
+  j.X_PJ.p = Vec3<double>(0.0, 0.0, 0.4);
+  b.add_joint(j);
+  const Mechanism m = b.build();
+  for (IntegratorKind kind : {IntegratorKind::rk4, IntegratorKind::munthe_kaas4, IntegratorKind::dormand_prince}) {
+    MechanismState<double> state(m);
+    std::mt19937 rng(9);
+    set_random_state(state, rng);
+    const Vec6<double> h0 = momentum(state).vector();
+    SimulationOptions<double> o;
+    o.integrator = kind;
+    o.integrator_options.dt = 1e-3;
+    o.integrator_options.abs_tol = o.integrator_options.rel_tol = 1e-10;
+    o.record = false;
+    ASSERT_TRUE(simulate<double>(state, 2.0, nullptr, o).ok());
+    // Momenta of order 1 kg m/s; 4th-order truncation at 1e-3 s (and the 1e-10 tolerance)
+    // leaves ~1e-10 per second — 1e-8 bounds 2 s with margin.
+    EXPECT_LT((momentum(state).vector() - h0).cwiseAbs().maxCoeff(), 1e-8) << integrator_name(kind);
+  }
 }
 
 }  // namespace
