@@ -92,12 +92,13 @@ TEST_P(Identities, MomentumMatrixTimesVIsMomentum) {
   EXPECT_LT((center_of_mass_velocity(*state_) * mechanism_->total_mass() - h.lin).norm(), kTol);
 }
 
-TEST_P(Identities, MomentumRateEqualsExternalWrenchesPlusGravity) {
+class FloatingIdentities : public Identities {};
+
+TEST_P(FloatingIdentities, MomentumRateEqualsExternalWrenchesPlusGravity) {
   // For a floating base the root joint's inverse-dynamics wrench must vanish when the
   // dynamics are consistent: ḣ = Σ w_ext + gravity wrench + root joint wrench. With the
   // forward dynamics at τ = 0 on the root, ḣ = A v̇ + Ȧv must equal Σ w + (c × m g, m g)
   // up to the root wrench, which is zero for a floating root (it transmits nothing).
-  if (!std::get<1>(GetParam())) GTEST_SKIP() << "needs a floating base";
   const int nv = mechanism_->nv();
   std::mt19937 rng(3);
   std::normal_distribution<double> n(0.0, 1.0);
@@ -126,6 +127,9 @@ TEST_P(Identities, MomentumRateEqualsExternalWrenchesPlusGravity) {
 
 INSTANTIATE_TEST_SUITE_P(RandomTrees, Identities,
                          ::testing::Combine(::testing::Values(1, 2, 3), ::testing::Bool()));
+// Momentum balance needs a floating base (a fixed base takes an unknown reaction wrench).
+INSTANTIATE_TEST_SUITE_P(RandomFloatingTrees, FloatingIdentities,
+                         ::testing::Combine(::testing::Values(1, 2, 3), ::testing::Values(true)));
 
 TEST(IdentitiesQ, CoriolisSkewSymmetryAndGravityGradient) {
   for (int seed : {11, 12}) {
