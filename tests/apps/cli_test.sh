@@ -74,4 +74,9 @@ node -e "
   if (!page.includes('main.min.js') || !js.ok || (await js.text()).length < 100000) process.exit(1);
 })().catch(() => process.exit(1));" "$url" || fail "view does not serve the page and bundle"
 kill "$view_pid" 2>/dev/null; wait "$view_pid" 2>/dev/null || true
+# simulate --view: prints the viewer URL and the summary, paced to real time.
+sim=$("$robodyn" simulate "$models/atlas/atlas.urdf" --ground --controller pd-hold --duration 0.5 --view --port 0 --linger 0 --json 2>"$tmp/sim_err.txt")
+grep -q 'viewer: http://127.0.0.1:' "$tmp/sim_err.txt" || fail "simulate --view prints no viewer URL"
+[[ $(json_get .status <<<"$sim") == '"completed"' ]] || fail "simulate --view status"
+node -e "const d=JSON.parse(require('fs').readFileSync(0,'utf8')); process.exit(d.real_time_factor < 1.5 ? 0 : 1)" <<<"$sim" || fail "simulate --view is not paced to real time"
 echo "cli_test: all checks passed"

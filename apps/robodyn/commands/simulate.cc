@@ -14,6 +14,10 @@
 #include "robodyn/dynamics/momentum.h"
 #include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/sim/sim.h"
+#include "robodyn/viz/mechanism_visualizer.h"
+
+#include <csignal>
+#include <thread>
 
 namespace {
 
@@ -34,7 +38,12 @@ struct SimulateOptions {
   double control_rate = 0.0;
   double abs_tol = 1e-4, rel_tol = 1e-4;
   bool json = false;
+  bool view = false;           // serve the run in the browser viewer
+  int port = -1;               // viewer port (−1: first free from 7000)
+  double linger = -1.0;        // after the run, keep serving this long [s] (−1: until Ctrl-C)
 };
+
+volatile std::sig_atomic_t g_interrupted = 0;
 
 double energy(MechanismState<double>& s) { return kinetic_energy(s) + gravitational_potential_energy(s); }
 
@@ -75,12 +84,39 @@ void run_simulate(const SimulateOptions& o) {
   std::unique_ptr<TrajectoryWriter> writer;
   if (!o.record.empty()) writer = std::make_unique<TrajectoryWriter>(o.record, m, static_cast<int>(state.s().size()));
   StandingMonitor monitor(state, options.contact);
+  // The viewer: live poses at ≤ 60 Hz of wall time while simulating, then the whole run as a
+  // browser-side animation (replayed to browsers that connect later).
+  std::optional<viz::Visualizer> vis;
+  std::optional<viz::MechanismVisualizer> robot;
+  std::vector<double> anim_t;
+  std::vector<Eigen::VectorXd> anim_q;
+  auto last_frame = std::chrono::steady_clock::now();
+  if (o.view) {
+    viz::VisualizerOptions vo;
+    if (o.port >= 0) vo.port = o.port;
+    vis.emplace(vo);
+    robot.emplace(m, *vis, "/" + m.name());
+    vis->set_camera_target({0, 0, 0.8});
+    vis->set_camera_position({2.8, 1.4, 1.3});
+    robot->set_configuration(state);
+    (o.json ? std::cerr : std::cout) << "viewer: " << vis->url() << std::endl;
+  }
   const double e0 = energy(state);
   const bool progress = isatty(STDERR_FILENO) && !o.json;
   auto last_print = std::chrono::steady_clock::now();
   options.on_sample = [&](double t, MechanismState<double>& s) {
     monitor.update(s);
     if (writer) writer->write(t, s.q(), s.v(), s.s());
+    if (robot) {
+      if (anim_t.empty() || t - anim_t.back() >= 1.0 / 30.0 - 1e-9) {
+        anim_t.push_back(t);
+        anim_q.push_back(s.q());
+      }
+      if (std::chrono::steady_clock::now() - last_frame > std::chrono::milliseconds(16)) {
+        last_frame = std::chrono::steady_clock::now();
+        robot->set_configuration(s);
+      }
+    }
     if (progress && std::chrono::steady_clock::now() - last_print > std::chrono::milliseconds(250)) {
       last_print = std::chrono::steady_clock::now();
       const int filled = static_cast<int>(40 * t / std::max(o.duration, 1e-12));
@@ -119,6 +155,21 @@ void run_simulate(const SimulateOptions& o) {
               << monitor.max_foot_slip() << " m\n  status " << simulation_status_name(result.status) << "\n";
     if (writer) std::cout << "  recorded to " << o.record << "\n";
   }
+  if (robot && anim_t.size() >= 2) {
+    robot->set_configuration(state);
+    viz::Animation animation = robot->animation(anim_t, anim_q, 30.0);
+    vis->set_animation(animation);
+    if (o.linger != 0.0) {
+      (o.json ? std::cerr : std::cout) << "viewer: the run plays as an animation at " << vis->url()
+                                       << (o.linger < 0 ? " (Ctrl-C to quit)" : "") << std::endl;
+      std::signal(SIGINT, [](int) { g_interrupted = 1; });
+      std::signal(SIGTERM, [](int) { g_interrupted = 1; });
+      const auto start = std::chrono::steady_clock::now();
+      while (!g_interrupted && (o.linger < 0 || std::chrono::steady_clock::now() - start < std::chrono::duration<double>(o.linger)))
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    vis->flush();
+  }
   if (!result.ok()) throw Error(result.message);
 }
 
@@ -142,8 +193,12 @@ void setup_simulate(CLI::App& app) {
   cmd->add_option("--abs-tol", o.abs_tol, "dopri5 absolute tolerance")->check(CLI::PositiveNumber);
   cmd->add_option("--rel-tol", o.rel_tol, "dopri5 relative tolerance")->check(CLI::NonNegativeNumber);
   cmd->add_flag("--json", o.json, "Print the summary as one JSON document");
+  cmd->add_flag("--view", o.view, "Show the run live in the browser viewer (prints its URL; paces to real time unless --realtime is given)");
+  cmd->add_option("--port", o.port, "Viewer port (default: first free from 7000; 0: any free port)");
+  cmd->add_option("--linger", o.linger, "With --view: keep serving the run's animation this many seconds afterwards (default: until Ctrl-C)");
   cmd->callback([cmd] {
     if (cmd->count("--realtime") && o.realtime == 0.0) o.realtime = 1.0;
+    if (o.view && !cmd->count("--realtime")) o.realtime = 1.0;
     run_simulate(o);
   });
 }
