@@ -1,0 +1,124 @@
+// Loop joints: a planar four-bar (redundant constraints: 5 per revolute loop, 2 independent)
+// and the Strandbeest's 42 loops. Checks: loop closure by Levenberg–Marquardt to 1e-9, and the
+// constrained dynamics satisfy M v̇ + c + Kᵀλ = τ and K v̇ = −k (1e-8: O(10) entries, a
+// rank-revealing solve with threshold 1e-10 on A = K M⁻¹ Kᵀ).
+#include <gtest/gtest.h>
+
+#include <Eigen/SVD>
+
+#include "dynamics_test_util.h"
+#include "robodyn/dynamics/loop_constraints.h"
+#include "robodyn/model/urdf_mechanism.h"
+
+namespace robodyn {
+namespace {
+
+SpatialInertia<double> rod(double length) {  // along x from the joint, 1 kg
+  Mat3<double> I = Mat3<double>::Zero();
+  I(1, 1) = I(2, 2) = length * length / 12.0;
+  I(0, 0) = 1e-3;
+  return SpatialInertia<double>::from_com(1.0, Vec3<double>(length / 2, 0, 0), I);
+}
+
+Mechanism four_bar() {
+  MechanismBuilder b("four_bar");
+  const BodyId crank = b.add_body("crank", rod(1.0));
+  const BodyId coupler = b.add_body("coupler", rod(2.0));
+  const BodyId rocker = b.add_body("rocker", rod(1.5));
+  auto revolute = [&](const char* name, BodyId parent, BodyId child, Vec3<double> at) {
+    JointSpec s;
+    s.name = name;
+    s.type = JointType::revolute;
+    s.parent = parent;
+    s.child = child;
+    s.X_PJ.p = at;
+    s.axis = Vec3<double>::UnitY();
+    b.add_joint(s);
+  };
+  revolute("ground_crank", 0, crank, {0, 0, 0});
+  revolute("crank_coupler", crank, coupler, {1, 0, 0});
+  revolute("ground_rocker", 0, rocker, {2, 0, 0});
+  LoopJoint l;
+  l.name = "coupler_rocker";
+  l.type = JointType::revolute;
+  l.body1 = rocker;
+  l.body2 = coupler;
+  l.X_1J.p = Vec3<double>(1.5, 0, 0);
+  l.X_2J.p = Vec3<double>(2.0, 0, 0);
+  l.axis = Vec3<double>::UnitY();
+  b.add_loop_joint(l);
+  return b.build();
+}
+
+double loop_error(MechanismState<double>& state) {
+  MatX<double> K;
+  VecX<double> k, e;
+  loop_constraints(state, K, k, e);
+  return e.norm();
+}
+
+// v with K v = 0: a random combination of K's null space.
+VecX<double> consistent_velocity(MechanismState<double>& state, std::mt19937& rng) {
+  MatX<double> K;
+  VecX<double> k, e;
+  loop_constraints(state, K, k, e);
+  Eigen::JacobiSVD<MatX<double>> svd(K, Eigen::ComputeFullV);
+  const int rank = static_cast<int>((svd.singularValues().array() > 1e-9).count());
+  std::normal_distribution<double> n(0.0, 1.0);
+  VecX<double> v = VecX<double>::Zero(K.cols());
+  for (int c = rank; c < K.cols(); ++c) v += svd.matrixV().col(c) * n(rng);
+  return v;
+}
+
+void expect_constrained_dynamics_hold(const Mechanism& m, MechanismState<double>& state, std::mt19937& rng) {
+  state.set_v(consistent_velocity(state, rng));
+  std::normal_distribution<double> n(0.0, 1.0);
+  VecX<double> tau(m.nv()), lambda;
+  for (int i = 0; i < m.nv(); ++i) tau[i] = n(rng);
+  DynamicsResult<double> result(m);
+  constrained_forward_dynamics(state, result, tau, lambda, {.stabilize = false});
+  MatX<double> K;
+  VecX<double> k, e;
+  loop_constraints(state, K, k, e);
+  EXPECT_LT((K * state.v()).norm(), 1e-8);
+  EXPECT_LT((K * result.vdot + k).norm(), 1e-8 * (1 + k.norm()));
+  mass_matrix_and_bias(state, result);
+  EXPECT_LT((result.mass_matrix * result.vdot + result.bias + K.transpose() * lambda - tau).norm(),
+            1e-8 * (1 + tau.norm()));
+}
+
+TEST(LoopConstraints, FourBarClosesAndItsConstrainedDynamicsHold) {
+  const Mechanism m = four_bar();
+  ASSERT_EQ(num_loop_constraints(m), 5);
+  MechanismState<double> state(m);
+  VecX<double> q(3);
+  q << 0.4, -0.9, -1.6;  // a rough guess near one assembly
+  state.set_q(q);
+  EXPECT_GT(loop_error(state), 0.1);  // the guess is really open
+  EXPECT_LT(close_loops(state), 1e-9);
+  EXPECT_LT(loop_error(state), 1e-9);
+  std::mt19937 rng(3);
+  expect_constrained_dynamics_hold(m, state, rng);
+  // One degree of freedom: K has rank 2 in the plane (5 rows, 3 coordinates).
+  MatX<double> K;
+  VecX<double> k, e;
+  loop_constraints(state, K, k, e);
+  Eigen::JacobiSVD<MatX<double>> svd(K);
+  EXPECT_EQ((svd.singularValues().array() > 1e-9).count(), 2);
+}
+
+TEST(LoopConstraints, StrandbeestClosesItsLoopsAndSatisfiesTheConstraints) {
+  const Mechanism m = mechanism_from_urdf(std::string(ROBODYN_MODELS_DIR) + "/strandbeest/Strandbeest.urdf");
+  EXPECT_EQ(m.loop_joints().size(), 42u);
+  EXPECT_EQ(num_loop_constraints(m), 210);
+  MechanismState<double> state(m);
+  EXPECT_GT(loop_error(state), 1e-3);  // the zero configuration does not close the loops
+  const double residual = close_loops(state, 1e-12, 200);
+  EXPECT_LT(loop_error(state), 1e-9);
+  EXPECT_LT(residual, 1e-9);
+  std::mt19937 rng(5);
+  expect_constrained_dynamics_hold(m, state, rng);
+}
+
+}  // namespace
+}  // namespace robodyn
