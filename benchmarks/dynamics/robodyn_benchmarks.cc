@@ -132,3 +132,28 @@ BENCHMARK(BM_robodyn_foot_jacobian);
 
 }  // namespace
 }  // namespace robodyn::bench
+
+#include "robodyn/dynamics/loop_constraints.h"
+
+namespace robodyn::bench {
+namespace {
+
+// The Strandbeest (fixed base, 73 coordinates, 42 loop joints = 210 constraint rows):
+// constrained forward dynamics from a closed configuration (issue 3's benchmark).
+void BM_robodyn_strandbeest_constrained_dynamics(benchmark::State& bm) {
+  static const Mechanism beest = mechanism_from_urdf(ROBODYN_MODELS_DIR "/strandbeest/Strandbeest.urdf");
+  MechanismState<double> state(beest);
+  close_loops(state, 1e-12, 200);
+  DynamicsResult<double> result(beest);
+  const VecX<double> tau = VecX<double>::Constant(beest.nv(), 0.1);
+  VecX<double> lambda;
+  for (auto _ : bm) {
+    state.invalidate();
+    constrained_forward_dynamics(state, result, tau, lambda);
+    benchmark::DoNotOptimize(result.vdot.data());
+  }
+}
+BENCHMARK(BM_robodyn_strandbeest_constrained_dynamics);
+
+}  // namespace
+}  // namespace robodyn::bench
