@@ -1,5 +1,5 @@
-// `robodyn view <urdf>`: serve the robot in the browser viewer, in its zero pose (floating
-// bases raised to --height), with one slider per one-coordinate joint that re-poses it
+// `robodyn view <urdf>`: serve the robot in the browser viewer, in its nominal pose (Atlas's
+// bent-knee stance; other robots at zero; floating bases at --height), with one slider per one-coordinate joint that re-poses it
 // through the server. Runs until interrupted, or for --duration seconds.
 #include <algorithm>
 #include <chrono>
@@ -13,6 +13,7 @@
 #include "apps/robodyn/command_registry.h"
 #include "robodyn/dynamics/mechanism_state.h"
 #include "robodyn/model/urdf_mechanism.h"
+#include "robodyn/sim/standing.h"
 #include "robodyn/viz/mechanism_visualizer.h"
 
 namespace {
@@ -25,12 +26,14 @@ struct ViewOptions {
   std::string urdf, host = "127.0.0.1";
   int port = -1;
   bool floating = false, json = false;
-  double height = 0.95, duration = -1.0;
+  double height = 0.85, duration = -1.0;
 };
 
 void run_view(const ViewOptions& o) {
   const robodyn::Mechanism m = robodyn::mechanism_from_urdf(o.urdf, {.floating = o.floating});
   robodyn::MechanismState<double> state(m);
+  // Atlas (joints named as AtlasRobot.jl's) gets its nominal stance; other robots stay at zero.
+  if (robodyn::set_atlas_nominal_configuration(state) == 0) state.set_zero();
   if (o.floating) state.mutable_q()[6] = o.height;
   std::mutex mutex;
   viz::VisualizerOptions vo;
