@@ -18,7 +18,7 @@ struct ConvertOptions {
 
 void setup_convert(CLI::App& app) {
   static ConvertOptions o;
-  auto* cmd = app.add_subcommand("convert", "Read a URDF and write it back (fixed joints merged)");
+  auto* cmd = app.add_subcommand("convert", "Read a URDF and write it back (optionally with fixed joints merged)");
   cmd->add_option("input", o.input, "URDF file to read")->required();
   cmd->add_option("output", o.output, "URDF file to write")->required();
   cmd->add_flag("--merge-fixed-joints", o.merge_fixed, "Merge fixed joints into their parents");
