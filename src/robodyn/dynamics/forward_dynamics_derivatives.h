@@ -1,0 +1,44 @@
+// Analytical derivatives of forward dynamics v̇ = FD(q, v, τ) (ABA derivatives):
+//   ∂v̇/∂τ = M⁻¹,   ∂v̇/∂q = −M⁻¹ ∂τ/∂q,   ∂v̇/∂v = −M⁻¹ ∂τ/∂v,
+// with ∂τ/∂(q, v) the RNEA derivatives (inverse_dynamics_derivatives.h) evaluated at
+// v̇ = FD(q, v, τ) (differentiate ID(q, v, FD(q, v, τ)) = τ). One call: the v̇-free part of
+// the RNEA derivatives (which yields M), the bias, the tree-sparse LᵀDL factor of M
+// (Featherstone 2005) for v̇ and M⁻¹, the v̇-dependent part, then the products, which use
+// that ∂τ/∂(q, v) only couple ancestors and descendants.
+// Reference: Carpentier & Mansard, "Analytical derivatives of rigid body dynamics
+// algorithms", RSS 2018, §IV. The same q-tangent convention as inverse_dynamics_derivatives.h.
+#pragma once
+
+#include "robodyn/dynamics/inverse_dynamics_derivatives.h"
+
+namespace robodyn {
+
+/// Results and workspace of forward_dynamics_derivatives, allocated once per Mechanism.
+template <typename T>
+struct ForwardDynamicsDerivatives {
+  explicit ForwardDynamicsDerivatives(const Mechanism& mechanism);
+
+  MatX<T> dvdot_dq;    ///< ∂v̇/∂q (nv × nv, q-tangent convention)
+  MatX<T> dvdot_dv;    ///< ∂v̇/∂v (nv × nv)
+  MatX<T> dvdot_dtau;  ///< ∂v̇/∂τ = M⁻¹ (nv × nv, symmetric, both triangles)
+  VecX<T> vdot;        ///< v̇ = FD(q, v, τ)
+  /// ∂τ/∂q, ∂τ/∂v at v̇ (id.tau = τ), M; also the RNEA workspace.
+  InverseDynamicsDerivatives<T> id;
+
+  // Workspace.
+  MatX<T> factor;  ///< LᵀDL factor of M (tree_cholesky.h layout)
+};
+
+/// v̇ and its derivatives at (state.q, state.v, tau) into `out`, with optional external
+/// wrenches (world frame, one per body, fixed in the world). Allocates nothing.
+template <typename T>
+void forward_dynamics_derivatives(MechanismState<T>& state, const VecX<T>& tau,
+                                  ForwardDynamicsDerivatives<T>& out,
+                                  std::type_identity_t<ExternalWrenches<T>> external = {});
+
+extern template struct ForwardDynamicsDerivatives<double>;
+extern template void forward_dynamics_derivatives(MechanismState<double>&, const VecX<double>&,
+                                                  ForwardDynamicsDerivatives<double>&,
+                                                  std::type_identity_t<ExternalWrenches<double>>);
+
+}  // namespace robodyn
