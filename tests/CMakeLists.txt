@@ -6,7 +6,7 @@ add_library(robodyn_test_support OBJECT support/allocation_counter.cc)
 target_include_directories(robodyn_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support
                                                        ${PROJECT_SOURCE_DIR}/src)
 
-foreach(module IN ITEMS common spatial model dynamics contact sim qp viz control lcm apps peers)
+foreach(module IN ITEMS common spatial model dynamics contact sim qp viz control lcm scalars apps peers)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -1,0 +1,85 @@
+// Definitions of MechanismOde<T> and configuration_derivative; included by the explicit
+// instantiations in mechanism_ode.cc and by users who need other scalar types (DESIGN §4).
+#pragma once
+
+#include "robodyn/common/error.h"
+#include "robodyn/dynamics/forward_dynamics.h"
+#include "robodyn/model/joint_kinematics.h"
+#include "robodyn/sim/mechanism_ode.h"
+
+namespace robodyn {
+
+template <typename T>
+MechanismOde<T>::MechanismOde(const Mechanism& mechanism, const SoftContact* contact, Controller<T>* controller)
+    : mechanism_(&mechanism),
+      contact_(contact),
+      controller_(controller),
+      nq_(mechanism.nq()),
+      nv_(mechanism.nv()),
+      ns_(contact ? contact->num_states() : 0),
+      state_(mechanism),
+      result_(mechanism),
+      tau_(VecX<T>::Zero(mechanism.nv())),
+      wrenches_(mechanism.num_bodies()) {
+  if (contact && &contact->mechanism() != &mechanism)
+    throw Error("MechanismOde: the soft contact was set up for another mechanism");
+  state_.resize_s(ns_);
+  for (const Joint& j : mechanism.joints()) {
+    if (j.type == JointType::revolute || j.type == JointType::prismatic) one_dof_joints_.push_back(j.child - 1);
+    else if (j.type == JointType::floating) quaternion_joints_.push_back(j.child - 1);
+    else if (j.type != JointType::fixed) other_joints_.push_back(j.child - 1);
+  }
+}
+
+template <typename T>
+void MechanismOde<T>::set_state(const VecX<T>& x) {
+  state_.mutable_q() = x.head(nq_);
+  state_.mutable_v() = x.segment(nq_, nv_);
+  state_.mutable_s() = x.tail(ns_);
+}
+
+template <typename T>
+void MechanismOde<T>::get_state(VecX<T>& x) const {
+  x.head(nq_) = state_.q();
+  x.segment(nq_, nv_) = state_.v();
+  x.tail(ns_) = state_.s();
+}
+
+template <typename T>
+bool MechanismOde<T>::derivatives(double t, const VecX<T>& x, VecX<T>& xdot) {
+  ++evaluations_;
+  set_state(x);
+  tau_.setZero();
+  if (controller_) controller_->compute(t, state_, tau_);
+  for (Force<T>& w : wrenches_) w = Force<T>();
+  contacts_ = 0;
+  if (contact_) contacts_ = contact_->compute(state_, std::span<Force<T>>(wrenches_), xdot.tail(ns_));
+  forward_dynamics_aba(state_, result_, tau_, ExternalWrenches<T>(wrenches_));
+  xdot.segment(nq_, nv_) = result_.vdot;
+  // q̇, grouped by joint type (no per-joint dispatch for the common one-coordinate joints).
+  const VecX<T>& q = state_.q();
+  const VecX<T>& v = state_.v();
+  for (JointId j : one_dof_joints_) {
+    const Joint& joint = mechanism_->joints()[j];
+    xdot[joint.q_index] = v[joint.v_index];
+  }
+  for (JointId j : quaternion_joints_) {
+    const Joint& joint = mechanism_->joints()[j];
+    velocity_to_configuration_derivative(joint, q.data() + joint.q_index, v.data() + joint.v_index,
+                                         xdot.data() + joint.q_index);
+  }
+  for (JointId j : other_joints_) {
+    const Joint& joint = mechanism_->joints()[j];
+    velocity_to_configuration_derivative(joint, q.data() + joint.q_index, v.data() + joint.v_index,
+                                         xdot.data() + joint.q_index);
+  }
+  return !(controller_ && controller_->failed());
+}
+
+template <typename T>
+void configuration_derivative(const Mechanism& mechanism, const VecX<T>& q, const VecX<T>& v, VecX<T>& qdot) {
+  for (const Joint& j : mechanism.joints())
+    velocity_to_configuration_derivative(j, q.data() + j.q_index, v.data() + j.v_index, qdot.data() + j.q_index);
+}
+
+}  // namespace robodyn
