@@ -146,10 +146,10 @@ void BM_robodyn_strandbeest_constrained_dynamics(benchmark::State& bm) {
   close_loops(state, 1e-12, 200);
   DynamicsResult<double> result(beest);
   const VecX<double> tau = VecX<double>::Constant(beest.nv(), 0.1);
-  VecX<double> lambda;
+  ConstrainedDynamicsWorkspace<double> workspace(beest);
   for (auto _ : bm) {
     state.invalidate();
-    constrained_forward_dynamics(state, result, tau, lambda);
+    constrained_forward_dynamics(state, result, tau, workspace);
     benchmark::DoNotOptimize(result.vdot.data());
   }
 }

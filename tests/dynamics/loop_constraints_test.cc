@@ -6,6 +6,7 @@
 
 #include <Eigen/SVD>
 
+#include "allocation_counter.h"
 #include "dynamics_test_util.h"
 #include "robodyn/dynamics/loop_constraints.h"
 #include "robodyn/model/urdf_mechanism.h"
@@ -20,11 +21,13 @@ SpatialInertia<double> rod(double length) {  // along x from the joint, 1 kg
   return SpatialInertia<double>::from_com(1.0, Vec3<double>(length / 2, 0, 0), I);
 }
 
-Mechanism four_bar() {
+// Crank 1 m at the origin, rocker at 2 m on the ground: closes with coupler 2 m and rocker
+// 1.5 m; a 0.3 m coupler and rocker cannot reach across.
+Mechanism four_bar(double coupler_length = 2.0, double rocker_length = 1.5) {
   MechanismBuilder b("four_bar");
   const BodyId crank = b.add_body("crank", rod(1.0));
-  const BodyId coupler = b.add_body("coupler", rod(2.0));
-  const BodyId rocker = b.add_body("rocker", rod(1.5));
+  const BodyId coupler = b.add_body("coupler", rod(coupler_length));
+  const BodyId rocker = b.add_body("rocker", rod(rocker_length));
   auto revolute = [&](const char* name, BodyId parent, BodyId child, Vec3<double> at) {
     JointSpec s;
     s.name = name;
@@ -43,8 +46,8 @@ Mechanism four_bar() {
   l.type = JointType::revolute;
   l.body1 = rocker;
   l.body2 = coupler;
-  l.X_1J.p = Vec3<double>(1.5, 0, 0);
-  l.X_2J.p = Vec3<double>(2.0, 0, 0);
+  l.X_1J.p = Vec3<double>(rocker_length, 0, 0);
+  l.X_2J.p = Vec3<double>(coupler_length, 0, 0);
   l.axis = Vec3<double>::UnitY();
   b.add_loop_joint(l);
   return b.build();
@@ -70,7 +73,8 @@ VecX<double> consistent_velocity(MechanismState<double>& state, std::mt19937& rn
   return v;
 }
 
-void expect_constrained_dynamics_hold(const Mechanism& m, MechanismState<double>& state, std::mt19937& rng) {
+void expect_constrained_dynamics_hold(const Mechanism& m, MechanismState<double>& state, std::mt19937& rng,
+                                      double tol = 1e-8) {
   state.set_v(consistent_velocity(state, rng));
   std::normal_distribution<double> n(0.0, 1.0);
   VecX<double> tau(m.nv()), lambda;
@@ -80,11 +84,11 @@ void expect_constrained_dynamics_hold(const Mechanism& m, MechanismState<double>
   MatX<double> K;
   VecX<double> k, e;
   loop_constraints(state, K, k, e);
-  EXPECT_LT((K * state.v()).norm(), 1e-8);
-  EXPECT_LT((K * result.vdot + k).norm(), 1e-8 * (1 + k.norm()));
+  EXPECT_LT((K * state.v()).norm(), tol);
+  EXPECT_LT((K * result.vdot + k).norm(), tol * (1 + k.norm()));
   mass_matrix_and_bias(state, result);
   EXPECT_LT((result.mass_matrix * result.vdot + result.bias + K.transpose() * lambda - tau).norm(),
-            1e-8 * (1 + tau.norm()));
+            tol * (1 + tau.norm()));
 }
 
 TEST(LoopConstraints, FourBarClosesAndItsConstrainedDynamicsHold) {
@@ -118,6 +122,61 @@ TEST(LoopConstraints, StrandbeestClosesItsLoopsAndSatisfiesTheConstraints) {
   EXPECT_LT(residual, 1e-9);
   std::mt19937 rng(5);
   expect_constrained_dynamics_hold(m, state, rng);
+}
+
+}  // namespace
+}  // namespace robodyn
+
+namespace robodyn {
+namespace {
+
+TEST(LoopConstraints, ALoopThatCannotCloseIsReported) {
+  const Mechanism m = four_bar(0.3, 0.3);
+  MechanismState<double> state(m);
+  const LoopClosureReport report = close_loops_report(state, 1e-12, 200);
+  EXPECT_FALSE(report.converged);
+  EXPECT_GT(report.residual, 0.5);  // the gap is at least 2 − 1 − 0.3 − 0.3 = 0.4 m
+  EXPECT_EQ(report.worst_loop_joint, "coupler_rocker");
+}
+
+// The paper's Strandbeest (Fig. 3): fixed joints kept as RigidBodyDynamics.jl's parse_urdf
+// does and a floating base: 91 URDF joints + the floating joint, and 42 loop joints.
+TEST(LoopConstraints, FloatingStrandbeestClosesAndSatisfiesTheConstraintsTo1e9) {
+  const Mechanism m = mechanism_from_urdf(std::string(ROBODYN_MODELS_DIR) + "/strandbeest/Strandbeest.urdf",
+                                          {.floating = true, .merge_fixed_joints = false});
+  EXPECT_EQ(m.num_joints(), 92);
+  EXPECT_EQ(m.loop_joints().size(), 42u);
+  EXPECT_EQ(m.joint(0).type, JointType::floating);
+  EXPECT_EQ(m.nv(), 73 + 6);
+  MechanismState<double> state(m);
+  const LoopClosureReport report = close_loops_report(state, 1e-12, 200);
+  EXPECT_TRUE(report.converged);
+  EXPECT_LT(report.residual, 1e-9);
+  std::mt19937 rng(12);
+  expect_constrained_dynamics_hold(m, state, rng, 1e-9);
+  ConstrainedDynamicsWorkspace<double> w(m);
+  DynamicsResult<double> result(m);
+  const VecX<double> tau = VecX<double>::Zero(m.nv());
+  constrained_forward_dynamics(state, result, tau, w, {.stabilize = false});
+  EXPECT_LT((w.K * result.vdot + w.k).norm(), 1e-9);
+  EXPECT_EQ(w.rank, m.nv() - 1 - 6);  // one crank degree of freedom and the free base
+}
+
+TEST(LoopConstraints, ConstrainedDynamicsAllocateNothingAfterConstruction) {
+  for (const Mechanism& m : {four_bar(), mechanism_from_urdf(std::string(ROBODYN_MODELS_DIR) +
+                                                             "/strandbeest/Strandbeest.urdf")}) {
+    MechanismState<double> state(m);
+    close_loops(state);
+    ConstrainedDynamicsWorkspace<double> w(m);
+    DynamicsResult<double> result(m);
+    const VecX<double> tau = VecX<double>::Constant(m.nv(), 0.1);
+    constrained_forward_dynamics(state, result, tau, w);  // warm (first use of the caches)
+    state.invalidate();
+    testing::AllocationCounter counter;
+    constrained_forward_dynamics(state, result, tau, w);
+    loop_constraints(state, w);
+    EXPECT_EQ(counter.count(), 0u) << m.name();
+  }
 }
 
 }  // namespace
