@@ -66,6 +66,46 @@ GiNaC::ex simplify_trig(const GiNaC::ex& e) {
   return r.normal();
 }
 
+SymbolicDynamics symbolic_dynamics(const Mechanism& mechanism, const std::vector<GiNaC::symbol>& q,
+                                   const std::vector<GiNaC::symbol>& v) {
+  const int n = mechanism.nv();
+  for (const Joint& j : mechanism.joints())
+    if (j.type != JointType::fixed && j.type != JointType::revolute && j.type != JointType::prismatic)
+      throw Error("symbolic_dynamics: joint '" + j.name + "' has several coordinates; expected revolute or prismatic joints");
+  if (mechanism.nq() != n || static_cast<int>(q.size()) != n || static_cast<int>(v.size()) != n)
+    throw Error("symbolic_dynamics: expected " + std::to_string(n) + " symbols for q and for v");
+  MechanismState<Symbolic> state(mechanism);
+  DynamicsResult<Symbolic> result(mechanism);
+  VecX<Symbolic> qs(n), vs(n), zero = VecX<Symbolic>::Zero(n);
+  for (int i = 0; i < n; ++i) { qs[i] = Symbolic(GiNaC::ex(q[i])); vs[i] = Symbolic(GiNaC::ex(v[i])); }
+  SymbolicDynamics out;
+  out.mass_matrix.resize(n, n);
+  out.coriolis.resize(n, n);
+  out.gravity.resize(n);
+  out.bias.resize(n);
+  state.set_q(qs);
+  state.set_v(zero);
+  mass_matrix(state, out.mass_matrix);
+  dynamics_bias(state, result, out.gravity);
+  state.set_v(vs);
+  dynamics_bias(state, result, out.bias);
+  auto simplify = [](Symbolic& x) { x = Symbolic(simplify_trig(x.ex())); };
+  for (int i = 0; i < n; ++i) {
+    simplify(out.gravity[i]);
+    simplify(out.bias[i]);
+    for (int k = 0; k < n; ++k) simplify(out.mass_matrix(i, k));
+  }
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      GiNaC::ex c = 0;
+      for (int k = 0; k < n; ++k)
+        c += (out.mass_matrix(i, j).ex().diff(q[k]) + out.mass_matrix(i, k).ex().diff(q[j]) -
+              out.mass_matrix(j, k).ex().diff(q[i])) * v[k] / 2;
+      out.coriolis(i, j) = Symbolic(simplify_trig(c));
+    }
+  return out;
+}
+
 using S = Symbolic;
 template class MechanismState<S>;
 template struct DynamicsResult<S>;
