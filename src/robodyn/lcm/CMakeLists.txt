@@ -1,0 +1,30 @@
+# Module lcm: bot_core messages (generated at build time by lcm-gen from types/*.lcm into the
+# build tree), conversions to and from MechanismState, a transport that needs an explicit
+# URL, and the simulator-side link and the controller node of the lock-step protocol.
+# liblcm is linked as -llcm: lcm.pc requires glib-2.0, which liblcm-dev does not pull in,
+# and the headers do not need it.
+find_program(ROBODYN_LCM_GEN lcm-gen REQUIRED)
+find_path(ROBODYN_LCM_INCLUDE lcm/lcm.h REQUIRED)
+find_library(ROBODYN_LCM_LIBRARY lcm REQUIRED)
+
+file(GLOB LCM_TYPE_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/types/*.lcm)
+set(LCM_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(LCM_GEN_HEADERS)
+foreach(type_file IN LISTS LCM_TYPE_FILES)
+  get_filename_component(type_name ${type_file} NAME_WE)
+  list(APPEND LCM_GEN_HEADERS ${LCM_GEN_DIR}/bot_core/${type_name}.hpp)
+endforeach()
+add_custom_command(
+  OUTPUT ${LCM_GEN_HEADERS}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${LCM_GEN_DIR}
+  COMMAND ${ROBODYN_LCM_GEN} -x --cpp-std c++11 --cpp-hpath ${LCM_GEN_DIR} ${LCM_TYPE_FILES}
+  DEPENDS ${LCM_TYPE_FILES}
+  COMMENT "lcm: generating the bot_core C++ message types"
+  VERBATIM)
+add_custom_target(robodyn_lcm_types DEPENDS ${LCM_GEN_HEADERS})
+
+file(GLOB ROBODYN_LCM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+robodyn_module(lcm SOURCES ${ROBODYN_LCM_SOURCES} DEPS common spatial model dynamics
+               PUBLIC_LIBS ${ROBODYN_LCM_LIBRARY})
+add_dependencies(robodyn_lcm robodyn_lcm_types)
+target_include_directories(robodyn_lcm PUBLIC ${LCM_GEN_DIR} ${ROBODYN_LCM_INCLUDE})
