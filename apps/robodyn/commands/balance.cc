@@ -1,0 +1,88 @@
+// `robodyn balance`: Atlas balancing on soft ground under a balancing controller at 300 Hz,
+// in-process, or with --lcm as two processes (this one simulates; a forked
+// `robodyn balance-controller` controls) in lock step over LCM. Optional push on the pelvis;
+// prints a summary (JSON with --json) and serves the browser viewer unless --headless.
+#include <iomanip>
+#include <iostream>
+
+#include "apps/robodyn/balance_setup.h"
+#include "apps/robodyn/command_registry.h"
+#include "robodyn/common/error.h"
+
+namespace {
+
+using namespace robodyn;
+
+struct Options {
+  cli::BalanceRunOptions run;
+  bool headless = false;
+  bool view = false;
+  bool json = false;
+};
+
+void print_text(const nlohmann::json& d) {
+  const auto& c = d["control_cycle_us"];
+  const auto& h = d["com_height"];
+  std::cout << std::setprecision(4) << "Atlas balancing " << d["final_time"].get<double>() << " s under "
+            << d["controller"].get<std::string>() << " at " << d["rate"].get<double>() << " Hz ("
+            << d["mode"].get<std::string>() << (d["lcm_url"].get<std::string>().empty() ? "" : " " + d["lcm_url"].get<std::string>())
+            << ")\n  CoM height " << h["min"].get<double>() << " .. " << h["max"].get<double>() << " m, final "
+            << h["final"].get<double>() << " m (target " << h["target"].get<double>() << "), final speed "
+            << d["final_speed"].get<double>() << ", max foot slip " << d["max_foot_slip"].get<double>()
+            << " m\n  control cycle min " << c["min"].get<double>() << " / median " << c["median"].get<double>()
+            << " / p99 " << c["p99"].get<double>() << " / max " << c["max"].get<double>() << " µs, deadline misses "
+            << d["deadline_misses"] << ", late commands " << d["late_commands"] << "\n  real-time factor "
+            << d["real_time_factor"].get<double>() << "x, status " << d["status"].get<std::string>()
+            << (d["standing"].get<bool>() ? " (standing)" : " (fell)") << "\n";
+}
+
+void run(const Options& opt) {
+  cli::BalanceRunOptions o = opt.run;
+  o.view = !opt.headless || opt.view;
+  o.spawn_controller = !o.lcm_url.empty();
+  o.quiet = opt.json;
+  const nlohmann::json doc = cli::run_balance(o);
+  if (opt.json) std::cout << doc.dump(2) << "\n";
+  else print_text(doc);
+  if (doc["status"] != "completed") throw Error("balance: " + doc["message"].get<std::string>());
+  if (doc.contains("controller_exit_code") && doc["controller_exit_code"] != 0)
+    throw Error("balance: the controller process exited with code " + doc["controller_exit_code"].dump());
+}
+
+void setup(CLI::App& app) {
+  static Options o;
+  o.run.linger = -1.0;  // like `simulate --view`: keep serving until Ctrl-C
+  auto* cmd = app.add_subcommand("balance", "Atlas balancing at 300 Hz, in-process or as two processes over LCM (--lcm)");
+  cmd->add_option("--duration", o.run.duration, "Simulated time [s]")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--lcm", o.run.lcm_url,
+                  "Run the controller as a second process talking at this LCM URL (udpm:// only inside a "
+                  "private network namespace; see docs/lcm.md)");
+  cmd->add_option("--controller", o.run.controller, std::string("Balancing controller: ") + cli::kBalanceControllers);
+  cmd->add_option("--push", o.run.push, "Push the pelvis along +x with this force [N] for --push-duration s")
+      ->check(CLI::Number);
+  cmd->add_option("--push-time", o.run.push_time, "When the push starts [s]")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--push-duration", o.run.push_duration, "How long the push lasts [s]")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--rate", o.run.rate, "Controller rate [Hz]")->check(CLI::PositiveNumber);
+  cmd->add_option("--dt", o.run.dt, "RK4 step [s] (default: half a controller period)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--timeout-ms", o.run.timeout_ms, "With --lcm: wait this long per tick for the command, then hold the last one")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--urdf", o.run.urdf, "Atlas URDF (default: models/atlas/atlas.urdf)")->check(CLI::ExistingFile);
+  cmd->add_option("--realtime", o.run.realtime, "Pace to this multiple of real time (default: 1 with the viewer, else as fast as possible)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--headless", o.headless, "No viewer");
+  cmd->add_flag("--view", o.view, "Serve the browser viewer (the default unless --headless)");
+  cmd->add_option("--rt-priority", o.run.rt_priority, "Run at SCHED_FIFO real-time priority N (1-99; 0: normal), with --lcm the controller process too")
+      ->check(CLI::Range(0, 99));
+  cmd->add_option("--port", o.run.port, "Viewer port (default: first free from 7000; 0: any free port)");
+  cmd->add_option("--linger", o.run.linger, "With the viewer: keep serving the run this many seconds afterwards (−1: until Ctrl-C)");
+  cmd->add_flag("--json", o.json, "Print the summary as one JSON document");
+  cmd->callback([cmd] {
+    if (cmd->count("--lcm") && o.run.lcm_url.empty())
+      throw Error("--lcm: an explicit URL is required (e.g. udpm://239.255.76.67:7667?ttl=0 inside a private network namespace)");
+    run(o);
+  });
+}
+
+const robodyn::cli::RegisterCommand reg{"balance", &setup};
+
+}  // namespace
