@@ -147,13 +147,14 @@ void loop_constraints(MechanismState<T>& state, MatX<T>& K, VecX<T>& k, VecX<T>&
 
 template <typename T>
 void constrained_forward_dynamics(MechanismState<T>& state, DynamicsResult<T>& result, const VecX<T>& tau,
-                                  ConstrainedDynamicsWorkspace<T>& w, const LoopConstraintOptions& options) {
+                                  ConstrainedDynamicsWorkspace<T>& w, const LoopConstraintOptions& options,
+                                  std::type_identity_t<ExternalWrenches<T>> external) {
   using std::sqrt;
   const Mechanism& m = state.mechanism();
   const int nv = m.nv(), nc = w.nc, nl = static_cast<int>(m.loop_joints().size());
   const int* anc = m.dof_ancestors().data();
   const int* off = m.dof_ancestor_offsets().data();
-  mass_matrix_and_bias(state, result);
+  mass_matrix_and_bias(state, result, external);
   result.factor = result.mass_matrix;
   tree_ltdl_factor(result.factor, anc, off);
   w.free_vdot = tau - result.bias;
@@ -292,12 +293,17 @@ double close_loops(MechanismState<double>& state, double tolerance, int max_iter
   return close_loops_report(state, tolerance, max_iterations).residual;
 }
 
-template struct ConstrainedDynamicsWorkspace<double>;
-template void loop_constraints(MechanismState<double>&, ConstrainedDynamicsWorkspace<double>&);
-template void loop_constraints(MechanismState<double>&, MatX<double>&, VecX<double>&, VecX<double>&);
-template void constrained_forward_dynamics(MechanismState<double>&, DynamicsResult<double>&, const VecX<double>&,
-                                           ConstrainedDynamicsWorkspace<double>&, const LoopConstraintOptions&);
-template void constrained_forward_dynamics(MechanismState<double>&, DynamicsResult<double>&, const VecX<double>&,
-                                           VecX<double>&, const LoopConstraintOptions&);
+#define ROBODYN_INSTANTIATE_LOOPS(T)                                                                      \
+  template struct ConstrainedDynamicsWorkspace<T>;                                                        \
+  template void loop_constraints(MechanismState<T>&, ConstrainedDynamicsWorkspace<T>&);                   \
+  template void loop_constraints(MechanismState<T>&, MatX<T>&, VecX<T>&, VecX<T>&);                       \
+  template void constrained_forward_dynamics(MechanismState<T>&, DynamicsResult<T>&, const VecX<T>&,      \
+                                             ConstrainedDynamicsWorkspace<T>&, const LoopConstraintOptions&, \
+                                             std::type_identity_t<ExternalWrenches<T>>);                  \
+  template void constrained_forward_dynamics(MechanismState<T>&, DynamicsResult<T>&, const VecX<T>&,      \
+                                             VecX<T>&, const LoopConstraintOptions&);
+ROBODYN_INSTANTIATE_LOOPS(double)
+ROBODYN_INSTANTIATE_LOOPS(Dual)
+#undef ROBODYN_INSTANTIATE_LOOPS
 
 }  // namespace robodyn

@@ -78,11 +78,12 @@ template <typename T>
 void loop_constraints(MechanismState<T>& state, MatX<T>& K, VecX<T>& k, VecX<T>& e);
 
 /// Constrained forward dynamics: result.vdot; λ, K, k, k_s and the rank in the workspace.
-/// Allocation-free.
+/// External wrenches as in forward_dynamics.h. Allocation-free.
 template <typename T>
 void constrained_forward_dynamics(MechanismState<T>& state, DynamicsResult<T>& result, const VecX<T>& tau,
                                   ConstrainedDynamicsWorkspace<T>& workspace,
-                                  const LoopConstraintOptions& options = {});
+                                  const LoopConstraintOptions& options = {},
+                                  std::type_identity_t<ExternalWrenches<T>> external = {});
 
 /// The same with λ copied out (allocates a workspace per call).
 template <typename T>
@@ -105,13 +106,17 @@ LoopClosureReport close_loops_report(MechanismState<double>& state, double toler
 /// The final ‖e‖ of close_loops_report.
 double close_loops(MechanismState<double>& state, double tolerance = 1e-12, int max_iterations = 100);
 
-extern template struct ConstrainedDynamicsWorkspace<double>;
-extern template void loop_constraints(MechanismState<double>&, ConstrainedDynamicsWorkspace<double>&);
-extern template void loop_constraints(MechanismState<double>&, MatX<double>&, VecX<double>&, VecX<double>&);
-extern template void constrained_forward_dynamics(MechanismState<double>&, DynamicsResult<double>&,
-                                                  const VecX<double>&, ConstrainedDynamicsWorkspace<double>&,
-                                                  const LoopConstraintOptions&);
-extern template void constrained_forward_dynamics(MechanismState<double>&, DynamicsResult<double>&,
-                                                  const VecX<double>&, VecX<double>&, const LoopConstraintOptions&);
+#define ROBODYN_DECLARE_LOOPS(T)                                                                          \
+  extern template struct ConstrainedDynamicsWorkspace<T>;                                                 \
+  extern template void loop_constraints(MechanismState<T>&, ConstrainedDynamicsWorkspace<T>&);            \
+  extern template void loop_constraints(MechanismState<T>&, MatX<T>&, VecX<T>&, VecX<T>&);                \
+  extern template void constrained_forward_dynamics(MechanismState<T>&, DynamicsResult<T>&, const VecX<T>&, \
+                                                    ConstrainedDynamicsWorkspace<T>&, const LoopConstraintOptions&, \
+                                                    std::type_identity_t<ExternalWrenches<T>>);           \
+  extern template void constrained_forward_dynamics(MechanismState<T>&, DynamicsResult<T>&, const VecX<T>&, \
+                                                    VecX<T>&, const LoopConstraintOptions&);
+ROBODYN_DECLARE_LOOPS(double)
+ROBODYN_DECLARE_LOOPS(Dual)
+#undef ROBODYN_DECLARE_LOOPS
 
 }  // namespace robodyn

@@ -1,13 +1,17 @@
 // MechanismOde<T>: the ODE of a mechanism with soft contact and a controller, on the stacked
 // state x = [q; v; s] (sizes nq, nv, ns): ẋ = [q̇(q, v); v̇; ṡ] with v̇ from the articulated-
 // body algorithm under the controller's τ and the contact wrenches (RigidBodySim.jl's
-// Dynamics, RBD.jl's dynamics!). No allocation per evaluation.
+// Dynamics, RBD.jl's dynamics!). A mechanism with loop joints goes through the constrained
+// dynamics instead (loop_constraints.h; Baumgarte-stabilized by default, loop_options()).
+// No allocation per evaluation.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "robodyn/contact/soft_contact.h"
 #include "robodyn/dynamics/dynamics_result.h"
+#include "robodyn/dynamics/loop_constraints.h"
 #include "robodyn/sim/controller.h"
 
 namespace robodyn {
@@ -39,6 +43,10 @@ class MechanismOde {
   const VecX<T>& tau() const { return tau_; }
   const std::vector<Force<T>>& contact_wrenches() const { return wrenches_; }
   int contacts_in_last_evaluation() const { return contacts_; }
+  /// Loop joints (double and Dual only): the constrained-dynamics options and the workspace
+  /// of the last evaluation (λ, K, k; null without loop joints).
+  LoopConstraintOptions& loop_options() { return loop_options_; }
+  const ConstrainedDynamicsWorkspace<T>* loop_workspace() const { return loops_.get(); }
   long evaluations() const { return evaluations_; }
 
  private:
@@ -51,6 +59,8 @@ class MechanismOde {
   VecX<T> tau_;
   std::vector<Force<T>> wrenches_;
   std::vector<JointId> one_dof_joints_, quaternion_joints_, other_joints_;
+  std::unique_ptr<ConstrainedDynamicsWorkspace<T>> loops_;
+  LoopConstraintOptions loop_options_;
   int contacts_ = 0;
   long evaluations_ = 0;
 };

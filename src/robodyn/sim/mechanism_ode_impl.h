@@ -2,6 +2,8 @@
 // instantiations in mechanism_ode.cc and by users who need other scalar types (DESIGN §4).
 #pragma once
 
+#include <type_traits>
+
 #include "robodyn/common/error.h"
 #include "robodyn/dynamics/forward_dynamics.h"
 #include "robodyn/model/joint_kinematics.h"
@@ -29,6 +31,12 @@ MechanismOde<T>::MechanismOde(const Mechanism& mechanism, const SoftContact* con
     else if (j.type == JointType::floating) quaternion_joints_.push_back(j.child - 1);
     else if (j.type != JointType::fixed) other_joints_.push_back(j.child - 1);
   }
+  if (!mechanism.loop_joints().empty()) {
+    if constexpr (std::is_same_v<T, double> || std::is_same_v<T, Dual>)
+      loops_ = std::make_unique<ConstrainedDynamicsWorkspace<T>>(mechanism);
+    else
+      throw Error("MechanismOde: '" + mechanism.name() + "' has loop joints; their dynamics are built for double and Dual");
+  }
 }
 
 template <typename T>
@@ -54,7 +62,14 @@ bool MechanismOde<T>::derivatives(double t, const VecX<T>& x, VecX<T>& xdot) {
   for (Force<T>& w : wrenches_) w = Force<T>();
   contacts_ = 0;
   if (contact_) contacts_ = contact_->compute(state_, std::span<Force<T>>(wrenches_), xdot.tail(ns_));
-  forward_dynamics_aba(state_, result_, tau_, ExternalWrenches<T>(wrenches_));
+  bool constrained = false;
+  if constexpr (std::is_same_v<T, double> || std::is_same_v<T, Dual>) {
+    if (loops_) {
+      constrained_forward_dynamics(state_, result_, tau_, *loops_, loop_options_, ExternalWrenches<T>(wrenches_));
+      constrained = true;
+    }
+  }
+  if (!constrained) forward_dynamics_aba(state_, result_, tau_, ExternalWrenches<T>(wrenches_));
   xdot.segment(nq_, nv_) = result_.vdot;
   // q̇, grouped by joint type (no per-joint dispatch for the common one-coordinate joints).
   const VecX<T>& q = state_.q();

@@ -1,0 +1,133 @@
+// Loop joints in simulation: MechanismOde goes through the constrained dynamics. A planar
+// four-bar swinging passively under gravity for 10 s keeps its loop closed with Baumgarte
+// stabilization, and without it conserves energy to the integrator's accuracy (the drift
+// falls by ~2⁴ when the RK4 step is halved); an evaluation allocates nothing.
+#include <gtest/gtest.h>
+
+#include <Eigen/SVD>
+#include <cmath>
+
+#include "allocation_counter.h"
+#include "robodyn/dynamics/loop_constraints.h"
+#include "robodyn/dynamics/momentum.h"
+#include "robodyn/model/mechanism_builder.h"
+#include "robodyn/sim/sim.h"
+
+namespace robodyn {
+namespace {
+
+SpatialInertia<double> rod(double length) {  // along x from the joint, 1 kg
+  Mat3<double> I = Mat3<double>::Zero();
+  I(1, 1) = I(2, 2) = length * length / 12.0;
+  I(0, 0) = 1e-3;
+  return SpatialInertia<double>::from_com(1.0, Vec3<double>(length / 2, 0, 0), I);
+}
+
+// Crank (1 m) and rocker (1.5 m) pinned 2 m apart on the ground, coupler 2 m: a Grashof
+// crank-rocker moving in the x–z plane (gravity along −z).
+Mechanism four_bar() {
+  MechanismBuilder b("four_bar");
+  const BodyId crank = b.add_body("crank", rod(1.0));
+  const BodyId coupler = b.add_body("coupler", rod(2.0));
+  const BodyId rocker = b.add_body("rocker", rod(1.5));
+  auto revolute = [&](const char* name, BodyId parent, BodyId child, Vec3<double> at) {
+    JointSpec s;
+    s.name = name;
+    s.parent = parent;
+    s.child = child;
+    s.X_PJ.p = at;
+    s.axis = Vec3<double>::UnitY();
+    b.add_joint(s);
+  };
+  revolute("ground_crank", 0, crank, {0, 0, 0});
+  revolute("crank_coupler", crank, coupler, {1, 0, 0});
+  revolute("ground_rocker", 0, rocker, {2, 0, 0});
+  LoopJoint l;
+  l.name = "coupler_rocker";
+  l.body1 = rocker;
+  l.body2 = coupler;
+  l.X_1J.p = Vec3<double>(1.5, 0, 0);
+  l.X_2J.p = Vec3<double>(2.0, 0, 0);
+  l.axis = Vec3<double>::UnitY();
+  b.add_loop_joint(l);
+  return b.build();
+}
+
+// A closed configuration with crank speed 2 rad/s and the other speeds from K v = 0.
+VecX<double> initial_state(const Mechanism& m) {
+  MechanismState<double> state(m);
+  VecX<double> q(3);
+  q << 0.4, -0.9, -1.6;
+  state.set_q(q);
+  EXPECT_LT(close_loops(state), 1e-12);
+  MatX<double> K;
+  VecX<double> k, e;
+  loop_constraints(state, K, k, e);
+  Eigen::JacobiSVD<MatX<double>> svd(K, Eigen::ComputeFullV);
+  VecX<double> v = svd.matrixV().col(2);  // the one-dimensional null space (rank 2)
+  v *= 2.0 / v[0];
+  VecX<double> x(m.nq() + m.nv());
+  x << state.q(), v;
+  return x;
+}
+
+struct SwingRun {
+  double max_loop_error = 0, max_energy_drift = 0;
+};
+
+SwingRun swing(const Mechanism& m, bool stabilize, double dt, double duration) {
+  MechanismOde<double> ode(m, nullptr, nullptr);
+  ode.loop_options().stabilize = stabilize;
+  auto integrator = make_integrator(IntegratorKind::rk4, ode, {.dt = dt});
+  VecX<double> x = initial_state(m);
+  ode.set_state(x);
+  MechanismState<double>& s = ode.state();
+  const double e0 = kinetic_energy(s) + gravitational_potential_energy(s);
+  ConstrainedDynamicsWorkspace<double> w(m);
+  SwingRun run;
+  double t = 0;
+  const long steps = std::lround(duration / dt);
+  for (long i = 0; i < steps; ++i) {
+    t += integrator->step(t, x, dt);
+    ode.set_state(x);
+    loop_constraints(s, w);
+    run.max_loop_error = std::max(run.max_loop_error, w.e.norm());
+    run.max_energy_drift =
+        std::max(run.max_energy_drift, std::abs(kinetic_energy(s) + gravitational_potential_energy(s) - e0));
+  }
+  return run;
+}
+
+TEST(LoopSimulation, FourBarStaysClosedOverTenSecondsWithBaumgarte) {
+  const Mechanism m = four_bar();
+  const SwingRun run = swing(m, true, 1e-3, 10.0);
+  RecordProperty("max_loop_error", ::testing::PrintToString(run.max_loop_error));
+  EXPECT_LT(run.max_loop_error, 1e-9);  // measured 7.6e-11
+}
+
+TEST(LoopSimulation, FourBarConservesEnergyWithoutBaumgarteToIntegratorAccuracy) {
+  const Mechanism m = four_bar();
+  const SwingRun coarse = swing(m, false, 2e-3, 10.0), fine = swing(m, false, 1e-3, 10.0);
+  RecordProperty("drift_2ms", ::testing::PrintToString(coarse.max_energy_drift));
+  RecordProperty("drift_1ms", ::testing::PrintToString(fine.max_energy_drift));
+  RecordProperty("loop_error_1ms", ::testing::PrintToString(fine.max_loop_error));
+  EXPECT_LT(fine.max_energy_drift, 2e-7);                          // measured 3.3e-8 J (5.2e-7 at 2 ms)
+  EXPECT_GT(coarse.max_energy_drift / fine.max_energy_drift, 8.0);  // ~16 for 4th order
+  EXPECT_LT(fine.max_loop_error, 1e-5);  // unstabilized: drifts, but only at the integrator's error
+}
+
+TEST(LoopSimulation, EvaluationWithLoopJointsAllocatesNothing) {
+  const Mechanism m = four_bar();
+  MechanismOde<double> ode(m, nullptr, nullptr);
+  ASSERT_NE(ode.loop_workspace(), nullptr);
+  const VecX<double> x = initial_state(m);
+  VecX<double> xdot(ode.nx());
+  ode.derivatives(0.0, x, xdot);
+  testing::AllocationCounter counter;
+  ode.derivatives(0.0, x, xdot);
+  EXPECT_EQ(counter.count(), 0u);
+  EXPECT_LT((ode.loop_workspace()->K * xdot.tail(m.nv()) + ode.loop_workspace()->k_s).norm(), 1e-9);
+}
+
+}  // namespace
+}  // namespace robodyn
