@@ -136,8 +136,14 @@ void MomentumBasedController::finalize() {
                                          }) * vdot;
     if (e.weight < 0) {
       b.add_constraint(J_vdot == -qp::Coefficient(bias), "hard task");
-    } else if (e.weight > 0) {
+    } else if (e.weight > 0 && first >= 0) {
       b.minimize(e.weight * qp::squared_norm(J_vdot + qp::Coefficient(bias)));
+    } else if (e.weight > 0) {
+      // A slack e = J v̇ + b carries the cost w‖e‖², so the Hessian stays constant and the
+      // solver reuses its factorization from step to step (QPControl's formulation too).
+      const qp::Variable slack = b.add_variables(d, "task slack");
+      b.add_constraint(J_vdot - slack == -qp::Coefficient(bias), "weighted task");
+      b.minimize(e.weight * qp::squared_norm(slack));
     }
   }
   b.minimize(qp::quadratic_form(vdot, Eigen::MatrixXd(regularization_.asDiagonal())));
