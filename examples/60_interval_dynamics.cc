@@ -51,6 +51,7 @@ int main() {
   const VecX<double> vdot = (VecX<double>(2) << 0.2, 0.3).finished();
   const VecX<Interval> box = configuration_box(acrobot, q0, 0.1);
   const IntervalDynamics natural = interval_dynamics(acrobot, box, v, vdot);
+  const IntervalDynamics centered = interval_dynamics_centered(acrobot, box, v, vdot);
   const IntervalDynamics split = interval_dynamics_subdivided(acrobot, box, v, vdot, 16);
   std::printf("Acrobot, q = (0.3, -0.4) ± 0.1 rad, v = (1, -0.5), vdot = (0.2, 0.3):\n");
   std::printf(" natural interval extension:\n");
@@ -59,9 +60,16 @@ int main() {
   print_interval("M22", natural.mass_matrix(1, 1));
   print_interval("tau1", natural.tau[0]);
   print_interval("tau2", natural.tau[1]);
+  std::printf(" centered (mean-value) form:\n");
+  print_interval("M11", centered.mass_matrix(0, 0));
+  print_interval("M12", centered.mass_matrix(0, 1));
+  print_interval("M22", centered.mass_matrix(1, 1));
+  print_interval("tau1", centered.tau[0]);
+  print_interval("tau2", centered.tau[1]);
   std::printf(" hull over 16 x 16 sub-boxes:\n");
   print_interval("M11", split.mass_matrix(0, 0));
   print_interval("M12", split.mass_matrix(0, 1));
+  print_interval("M22", split.mass_matrix(1, 1));
   print_interval("tau1", split.tau[0]);
   print_interval("tau2", split.tau[1]);
   const auto [range_M, range_tau] = sampled_ranges(acrobot, q0, 0.1, v, vdot, 5000);
@@ -76,12 +84,15 @@ int main() {
   VecX<double> va(atlas.nv()), vdota(atlas.nv());
   for (int i = 0; i < atlas.nv(); ++i) { va[i] = 0.5 * unit(rng); vdota[i] = unit(rng); }
   std::printf("Atlas (%d joint angles boxed, nominal stance, random v and vdot):\n", atlas.nv() - 6);
-  std::printf("  %-10s %-14s %-14s %-14s %-14s\n", "radius", "width M", "sampled M", "width tau", "sampled tau");
+  std::printf("  largest widths: natural extension / centered form / range over 500 samples\n");
+  std::printf("  %-8s %-30s %-30s\n", "radius", "M", "tau");
   for (double radius : {0.001, 0.01, 0.1}) {
-    const IntervalDynamics r = interval_dynamics(atlas, configuration_box(atlas, nominal.q(), radius), va, vdota);
+    const VecX<Interval> abox = configuration_box(atlas, nominal.q(), radius);
+    const IntervalDynamics r = interval_dynamics(atlas, abox, va, vdota);
+    const IntervalDynamics c = interval_dynamics_centered(atlas, abox, va, vdota);
     const auto [sM, stau] = sampled_ranges(atlas, nominal.q(), radius, va, vdota, 500);
-    std::printf("  %-10g %-14.4g %-14.4g %-14.4g %-14.4g\n", radius, max_width(r.mass_matrix), sM, max_width(r.tau),
-                stau);
+    std::printf("  %-8g %8.3g / %8.3g / %8.3g    %8.3g / %8.3g / %8.3g\n", radius, max_width(r.mass_matrix),
+                max_width(c.mass_matrix), sM, max_width(r.tau), max_width(c.tau), stau);
   }
   return 0;
 }

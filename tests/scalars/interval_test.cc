@@ -110,11 +110,16 @@ TEST(IntervalDynamics, AcrobotBoxContainsEverySample) {
   const BoxCheck natural = check_box(acrobot, q0, 0.1, 0.0, interval_dynamics(acrobot, qbox, v, vdot), v, vdot, 2000);
   const BoxCheck split = check_box(acrobot, q0, 0.1, 0.0, interval_dynamics_subdivided(acrobot, qbox, v, vdot, 16),
                                    v, vdot, 2000);
-  std::printf("Acrobot ±0.1 rad: width M %.3g (16² sub-boxes %.3g, samples span %.3g), tau %.3g (%.3g, %.3g)\n",
-              natural.width_M, split.width_M, natural.sampled_range_M, natural.width_tau, split.width_tau,
-              natural.sampled_range_tau);
+  const BoxCheck centered = check_box(acrobot, q0, 0.1, 0.0, interval_dynamics_centered(acrobot, qbox, v, vdot), v,
+                                      vdot, 2000);
+  std::printf("Acrobot ±0.1 rad: width M %.3g (centered %.3g, 16² sub-boxes %.3g, samples span %.3g), "
+              "tau %.3g (%.3g, %.3g, %.3g)\n", natural.width_M, centered.width_M, split.width_M,
+              natural.sampled_range_M, natural.width_tau, centered.width_tau, split.width_tau, natural.sampled_range_tau);
   EXPECT_EQ(natural.outside, 0);
   EXPECT_EQ(split.outside, 0);
+  EXPECT_EQ(centered.outside, 0);
+  EXPECT_LT(centered.width_M, 0.5 * natural.width_M);
+  EXPECT_LT(centered.width_tau, natural.width_tau);
   // The natural extension over-estimates (world-frame products repeat q's boxes); the
   // sub-box hull approaches the true range, which the samples bound from below.
   EXPECT_GE(natural.width_M, natural.sampled_range_M);
@@ -141,10 +146,15 @@ TEST(IntervalDynamics, FloatingAtlasBoxContainsEverySample) {
     const VecX<Interval> qbox = configuration_box(atlas, nominal.q(), radius, quat_radius);
     const BoxCheck c = check_box(atlas, nominal.q(), radius, quat_radius, interval_dynamics(atlas, qbox, v, vdot), v,
                                  vdot, 200);
-    std::printf("Atlas joints ±%g rad, base quaternion ±%g: width M %.3g (samples span %.3g), tau %.3g (%.3g)\n",
-                radius, quat_radius, c.width_M, c.sampled_range_M, c.width_tau, c.sampled_range_tau);
+    const BoxCheck cc = check_box(atlas, nominal.q(), radius, quat_radius,
+                                  interval_dynamics_centered(atlas, qbox, v, vdot), v, vdot, 200);
+    std::printf("Atlas joints ±%g rad, base quaternion ±%g: width M %.3g (centered %.3g, samples span %.3g), "
+                "tau %.3g (%.3g, %.3g)\n", radius, quat_radius, c.width_M, cc.width_M, c.sampled_range_M, c.width_tau,
+                cc.width_tau, c.sampled_range_tau);
     EXPECT_EQ(c.outside, 0);
+    EXPECT_EQ(cc.outside, 0);
     EXPECT_TRUE(std::isfinite(c.width_M) && std::isfinite(c.width_tau));
+    EXPECT_LE(cc.width_M, c.width_M);
   }
 }
 

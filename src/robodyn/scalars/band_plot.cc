@@ -77,9 +77,9 @@ void write_band_plot_svg(const std::string& path, const std::string& title, cons
       polyline(b, 1.0, "stroke-width=\"1\" stroke-dasharray=\"5,3\"");
       polyline(b, -1.0, "stroke-width=\"1\" stroke-dasharray=\"5,3\"");
     }
-    std::snprintf(buf, sizeof buf, "<rect x=\"%g\" y=\"%zu\" width=\"14\" height=\"10\" fill=\"%s\"/>", W - right - 260,
+    std::snprintf(buf, sizeof buf, "<rect x=\"%g\" y=\"%zu\" width=\"14\" height=\"10\" fill=\"%s\"/>", W - right - 300,
                   static_cast<std::size_t>(top + 4 + 18 * n), b.color.c_str());
-    svg << buf << "<text x=\"" << W - right - 240 << "\" y=\"" << top + 13 + 18 * n << "\">" << b.label << "</text>\n";
+    svg << buf << "<text x=\"" << W - right - 280 << "\" y=\"" << top + 13 + 18 * n << "\">" << b.label << "</text>\n";
   }
   svg << "</svg>\n";
   std::ofstream out(path);

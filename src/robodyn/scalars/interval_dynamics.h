@@ -40,6 +40,12 @@ struct IntervalDynamics {
 };
 IntervalDynamics interval_dynamics(const Mechanism& mechanism, const VecX<Interval>& q, const VecX<double>& v,
                                    const VecX<double>& vdot);
+/// The same enclosure by the centered (mean-value) form with derivative enclosures over the
+/// box (interval_tangent.h; one extra sweep per boxed coordinate), intersected with the
+/// natural one: much tighter for small boxes (excess O(r²) instead of O(r)).
+IntervalDynamics interval_dynamics_centered(const Mechanism& mechanism, const VecX<Interval>& q,
+                                            const VecX<double>& v, const VecX<double>& vdot);
+
 /// The hull of interval_dynamics over a grid of `splits` sub-boxes per non-degenerate
 /// coordinate of q (splits^n evaluations; robodyn::Error beyond 10⁶): the over-estimate of the
 /// natural interval extension shrinks roughly in proportion to the sub-box width.
