@@ -1,6 +1,7 @@
 // simulate() (simulate.h), instantiated for double and Dual.
 #include "robodyn/sim/simulate.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -17,6 +18,7 @@ const char* simulation_status_name(SimulationStatus status) {
     case SimulationStatus::controller_failure: return "controller_failure";
     case SimulationStatus::step_failure: return "step_failure";
     case SimulationStatus::stopped_by_callback: return "stopped_by_callback";
+    case SimulationStatus::stopped_by_event: return "stopped_by_event";
   }
   return "?";
 }
@@ -47,6 +49,15 @@ bool renormalize(const Mechanism& m, VecX<T>& x) {
     }
   }
   return changed;
+}
+
+// Whether g went from a to b across zero in the condition's direction (a = 0 is not armed yet).
+template <typename T>
+bool crossed(const StopCondition<T>& c, double a, double b) {
+  using D = typename StopCondition<T>::Direction;
+  if (a == 0 || std::isnan(a) || std::isnan(b)) return false;
+  if (a > 0) return b <= 0 && c.direction != D::rising;
+  return b >= 0 && c.direction != D::falling;
 }
 
 }  // namespace
@@ -86,7 +97,9 @@ SimulationResult<T> simulate(MechanismState<T>& state, double final_time, Contro
   const auto wall0 = std::chrono::steady_clock::now();
   double t = 0.0;
   bool stopped = false;
+  double last_record = -1.0;
   auto record = [&](double time, const VecX<T>& xs) {
+    last_record = time;
     if (options.record) {
       traj.t.push_back(time);
       traj.q.push_back(xs.head(nq));
@@ -111,6 +124,67 @@ SimulationResult<T> simulate(MechanismState<T>& state, double final_time, Contro
     integrator->invalidate();
     ++out.controller_ticks;
     ++next_tick;
+  };
+  // Stop conditions: g at the start of the current step, and a state to evaluate them on (the
+  // ODE's own working state belongs to the integrator).
+  const auto& events = options.stop_conditions;
+  for (const StopCondition<T>& c : events)
+    if (!c.g) throw Error("simulate: stop condition '" + c.name + "' has no function");
+  if (!(options.event_time_tolerance > 0)) throw Error("simulate: the event time tolerance must be > 0");
+  std::vector<double> g_prev(events.size()), g_new(events.size());
+  MechanismState<T> event_state(m);
+  event_state.resize_s(ns);
+  VecX<T> x_event(ode.nx());
+  auto g_at = [&](std::size_t i, double time, const VecX<T>& xs) {
+    event_state.set_q(xs.head(nq));
+    event_state.set_v(xs.segment(nq, nv));
+    event_state.set_s(xs.tail(ns));
+    return events[i].g(time, event_state);
+  };
+  for (std::size_t i = 0; i < events.size(); ++i) g_prev[i] = g_at(i, 0.0, x);
+  // The state at `time` within the step just taken from (t, x_prev): the interpolant, or the
+  // step re-taken with a shorter length (a fixed-step method's own solution there).
+  const bool quaternions_unit_by_method = options.integrator == IntegratorKind::munthe_kaas4;
+  auto state_within_step = [&](double t0, double time, VecX<T>& xs) {
+    if (integrator->has_dense_output()) {
+      integrator->interpolate(time, xs);
+      renormalize(m, xs);
+    } else {
+      xs = x_prev;
+      integrator->invalidate();
+      integrator->step(t0, xs, time - t0);
+      if (!quaternions_unit_by_method) renormalize(m, xs);
+    }
+  };
+  // Illinois regula falsi on [t0, t1] with g_a, g_b of opposite sides; falls back to bisection
+  // when an iterate fails to halve the bracket. Returns the right end (where g has crossed).
+  auto locate = [&](std::size_t i, double t0, double t1, double ga, double gb) {
+    const double tol = options.event_time_tolerance;
+    double a = t0, b = t1;
+    int side = 0;
+    bool bisect = false;
+    for (int it = 0; it < 200 && b - a > tol; ++it) {
+      const double width = b - a;
+      double c = bisect ? 0.5 * (a + b) : b - gb * (b - a) / (gb - ga);
+      const double margin = std::min(0.25 * tol, 0.25 * width);
+      if (!std::isfinite(c)) c = 0.5 * (a + b);
+      c = std::clamp(c, a + margin, b - margin);
+      state_within_step(t0, c, x_event);
+      const double gc = g_at(i, c, x_event);
+      if (crossed(events[i], ga, gc)) {
+        b = c;
+        gb = gc;
+        if (side == -1) ga *= 0.5;
+        side = -1;
+      } else {
+        a = c;
+        ga = gc;
+        if (side == 1) gb *= 0.5;
+        side = 1;
+      }
+      bisect = b - a > 0.5 * width;
+    }
+    return b;
   };
   record(0.0, x);
   const double eps = 1e-12 * (1.0 + final_time);
@@ -150,6 +224,35 @@ SimulationResult<T> simulate(MechanismState<T>& state, double final_time, Contro
       x = x_prev;
       break;
     }
+    bool event_stop = false;
+    if (!events.empty()) {
+      double t_fire = t_new;
+      for (std::size_t i = 0; i < events.size(); ++i) {
+        g_new[i] = g_at(i, t_new, x);
+        if (!crossed(events[i], g_prev[i], g_new[i])) continue;
+        const double ti = locate(i, t, t_new, g_prev[i], g_new[i]);
+        if (out.event < 0 || ti < t_fire) {
+          out.event = static_cast<int>(i);
+          t_fire = ti;
+        }
+      }
+      if (out.event >= 0) {
+        if (t_fire < t_new) {
+          state_within_step(t, t_fire, x_event);
+          x = x_event;
+          t_new = t_fire;
+        }
+        event_stop = true;
+        std::ostringstream msg;
+        msg.precision(9);
+        msg << "stopped by event '" << events[out.event].name << "' at t = " << t_new << " s (located to "
+            << options.event_time_tolerance << " s)";
+        out.status = SimulationStatus::stopped_by_event;
+        out.message = msg.str();
+      } else {
+        g_prev = g_new;
+      }
+    }
     if (options.contact) {
       ode.set_state(x);
       options.contact->reset_separated_states(ode.state());
@@ -158,7 +261,7 @@ SimulationResult<T> simulate(MechanismState<T>& state, double final_time, Contro
     if (may_renormalize && renormalize(m, x)) integrator->invalidate();
     t = t_new;
     ++out.steps;
-    if (period > 0 && t >= next_tick * period - eps && t < final_time - eps) tick(t);
+    if (!event_stop && period > 0 && t >= next_tick * period - eps && t < final_time - eps) tick(t);
     if (dense) {
       for (; !stopped && next_sample * sample <= t + eps; ++next_sample) {
         const double ts = std::min(next_sample * sample, t);
@@ -170,13 +273,17 @@ SimulationResult<T> simulate(MechanismState<T>& state, double final_time, Contro
       record(t, x);
       if (sample > 0) ++next_sample;
     }
+    if (event_stop) {
+      if (last_record != t) record(t, x);
+      break;
+    }
     if (options.realtime_rate > 0) {
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
       const double ahead = t / options.realtime_rate - wall;
       if (ahead > 1e-3) std::this_thread::sleep_for(std::chrono::duration<double>(ahead));
     }
   }
-  if (stopped) {
+  if (stopped && out.status == SimulationStatus::completed) {
     out.status = SimulationStatus::stopped_by_callback;
     out.message = "stopped by the sample callback at t = " + std::to_string(t) + " s";
   }

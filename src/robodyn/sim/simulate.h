@@ -9,6 +9,15 @@
 //  - A non-finite state or a speed above max_speed stops the run with status `diverged` and a
 //    message naming the time and the coordinate; the trajectory so far and the last good
 //    state are kept. Nothing throws after set-up.
+//  - Stop conditions (events): after every accepted step each StopCondition's g(t, state) is
+//    evaluated; where it changes sign (in its direction) the crossing time is located to
+//    `event_time_tolerance` and the run ends there with status `stopped_by_event`, the state
+//    at the event (on the side where g has crossed) being the trajectory's last sample. With
+//    dense output (dopri5) the crossing is found on the step's interpolant (cubic Hermite,
+//    third order in the step); with fixed-step methods the last step is re-integrated from
+//    its start with shorter steps, so the event state is the method's own solution at that
+//    time (its usual local error), not an interpolation. Roots are bracketed by the Illinois
+//    variant of regula falsi; a sign change and back within one step is not seen.
 #pragma once
 
 #include <functional>
@@ -19,7 +28,14 @@
 
 namespace robodyn {
 
-enum class SimulationStatus { completed, diverged, controller_failure, step_failure, stopped_by_callback };
+enum class SimulationStatus {
+  completed,
+  diverged,
+  controller_failure,
+  step_failure,
+  stopped_by_callback,
+  stopped_by_event  ///< a StopCondition fired (the message names it and its time)
+};
 const char* simulation_status_name(SimulationStatus status);
 
 template <typename T>
@@ -27,6 +43,15 @@ struct Trajectory {
   std::vector<double> t;        ///< sample times [s]
   std::vector<VecX<T>> q, v, s;  ///< coordinates at each sample (nq, nv, ns)
   int size() const { return static_cast<int>(t.size()); }
+};
+
+/// A terminal event: the run stops where g(t, state) changes sign.
+template <typename T>
+struct StopCondition {
+  enum class Direction { any, falling, rising };  ///< falling: from g > 0 to g ≤ 0
+  std::string name;                               ///< named in the result's message
+  std::function<double(double t, MechanismState<T>& state)> g;
+  Direction direction = Direction::any;
 };
 
 template <typename T>
@@ -41,6 +66,9 @@ struct SimulationOptions {
   double realtime_rate = 0.0;           ///< > 0: never faster than rate × wall clock
   /// Called at every sample with the state there; returning false stops the run.
   std::function<bool(double t, MechanismState<T>& state)> on_sample;
+  /// Checked after every accepted step; the earliest crossing ends the run.
+  std::vector<StopCondition<T>> stop_conditions;
+  double event_time_tolerance = 1e-9;  ///< width of the final bracket around a crossing [s]
 };
 
 template <typename T>
@@ -54,6 +82,7 @@ struct SimulationResult {
   long evaluations = 0;        ///< dynamics evaluations
   int controller_ticks = 0;    ///< periodic controller ticks
   double wall_time = 0.0;      ///< [s]
+  int event = -1;              ///< index of the stop condition that ended the run, or −1
   bool ok() const { return status == SimulationStatus::completed; }
 };
 
