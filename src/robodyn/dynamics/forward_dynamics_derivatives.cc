@@ -5,54 +5,113 @@
 #include "robodyn/dynamics/inverse_dynamics_derivatives_impl.h"
 #include "robodyn/dynamics/tree_cholesky.h"
 
+#if defined(__GNUC__) && defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 namespace robodyn {
 namespace {
 
-// Minv ← M⁻¹ = L⁻¹ D⁻¹ L⁻ᵀ from the LᵀDL factor, column by column. For e_j, the Lᵀ solve
-// only reaches j's ancestors (in the order of its ancestor list), the L solve every row.
+// Solves M Y = B for the rows of B stored as the columns of W (W = Bᵀ, one contiguous column
+// per coordinate, W.rows() a multiple of 4), with the LᵀDL factor of tree_cholesky.h: each
+// step of the tree-sparse solve becomes one long axpy over all right-hand sides at once.
 template <typename T>
-void inverse_from_factor(const MatX<T>& H, const int* ancestors, const int* offsets, MatX<T>& Minv) {
+void tree_ltdl_solve_rows(const MatX<T>& H, const int* ancestors, const int* offsets, MatX<T>& W) {
   const int n = static_cast<int>(H.rows());
-  const T* h = H.data();
-  for (int j = 0; j < n; ++j) {
-    T* x = Minv.col(j).data();
-    for (int i = 0; i < n; ++i) x[i] = T(0);
-    x[j] = T(1);
-    const int* end = ancestors + offsets[j + 1];
-    for (const int* p = ancestors + offsets[j]; p < end; ++p) {  // Lᵀ y = e_j
-      const T* col = h + static_cast<std::ptrdiff_t>(*p) * n;
-      const T xp = x[*p];
-      for (const int* q = p + 1; q < end; ++q) x[*q] -= col[*q] * xp;
+  for (int i = n - 1; i >= 0; --i) {  // Lᵀ Z = B
+    const auto wi = W.col(i);
+    for (const int* p = ancestors + offsets[i] + 1; p < ancestors + offsets[i + 1]; ++p)
+      W.col(*p).noalias() -= H(*p, i) * wi;
+  }
+  for (int i = 0; i < n; ++i) W.col(i) *= T(1) / H(i, i);  // D
+  for (int i = 0; i < n; ++i) {  // L Y = Z
+    auto wi = W.col(i);
+    for (const int* p = ancestors + offsets[i] + 1; p < ancestors + offsets[i + 1]; ++p)
+      wi.noalias() -= H(*p, i) * W.col(*p);
+  }
+}
+
+#if defined(__GNUC__) && defined(__x86_64__)
+// The same solve with AVX2/FMA, chosen at run time when the CPU has them: this solve is most
+// of the work of the ABA derivatives (2 Σ depth axpys of length 3 nv), and the default -O2
+// build targets SSE2 only. Blocks of 16 rows of W stay in registers: the Lᵀ step scatters
+// one block of W_i into its ancestors, the L step gathers the ancestors into W_i.
+__attribute__((target("avx2,fma"))) void tree_ltdl_solve_rows_avx2(const MatX<double>& H, const int* ancestors,
+                                                                   const int* offsets, MatX<double>& W) {
+  const int n = static_cast<int>(H.rows()), ld = static_cast<int>(W.rows());
+  const double* h = H.data();
+  double* w = W.data();
+  const auto col = [&](int i) { return w + static_cast<std::ptrdiff_t>(i) * ld; };
+  for (int i = n - 1; i >= 0; --i) {  // Lᵀ Z = B
+    const double* hi = h + static_cast<std::ptrdiff_t>(i) * n;
+    const double* wi = col(i);
+    const int* p0 = ancestors + offsets[i] + 1;
+    const int* p1 = ancestors + offsets[i + 1];
+    int r = 0;
+    for (; r + 16 <= ld; r += 16) {
+      const __m256d x0 = _mm256_loadu_pd(wi + r), x1 = _mm256_loadu_pd(wi + r + 4);
+      const __m256d x2 = _mm256_loadu_pd(wi + r + 8), x3 = _mm256_loadu_pd(wi + r + 12);
+      for (const int* p = p0; p < p1; ++p) {
+        const __m256d l = _mm256_set1_pd(hi[*p]);
+        double* wp = col(*p) + r;
+        _mm256_storeu_pd(wp, _mm256_fnmadd_pd(l, x0, _mm256_loadu_pd(wp)));
+        _mm256_storeu_pd(wp + 4, _mm256_fnmadd_pd(l, x1, _mm256_loadu_pd(wp + 4)));
+        _mm256_storeu_pd(wp + 8, _mm256_fnmadd_pd(l, x2, _mm256_loadu_pd(wp + 8)));
+        _mm256_storeu_pd(wp + 12, _mm256_fnmadd_pd(l, x3, _mm256_loadu_pd(wp + 12)));
+      }
     }
-    for (const int* p = ancestors + offsets[j]; p < end; ++p) x[*p] /= h[static_cast<std::ptrdiff_t>(*p) * n + *p];
-    for (int i = 0; i < n; ++i) {  // L x = z
-      const T* col = h + static_cast<std::ptrdiff_t>(i) * n;
-      T xi = x[i];
-      for (const int* p = ancestors + offsets[i] + 1; p < ancestors + offsets[i + 1]; ++p) xi -= col[*p] * x[*p];
-      x[i] = xi;
+    for (; r < ld; r += 4) {
+      const __m256d x = _mm256_loadu_pd(wi + r);
+      for (const int* p = p0; p < p1; ++p) {
+        double* wp = col(*p) + r;
+        _mm256_storeu_pd(wp, _mm256_fnmadd_pd(_mm256_set1_pd(hi[*p]), x, _mm256_loadu_pd(wp)));
+      }
+    }
+  }
+  for (int i = 0; i < n; ++i) {  // D
+    const __m256d s = _mm256_set1_pd(1.0 / h[static_cast<std::ptrdiff_t>(i) * n + i]);
+    double* wi = col(i);
+    for (int r = 0; r < ld; r += 4) _mm256_storeu_pd(wi + r, _mm256_mul_pd(s, _mm256_loadu_pd(wi + r)));
+  }
+  for (int i = 0; i < n; ++i) {  // L Y = Z
+    const double* hi = h + static_cast<std::ptrdiff_t>(i) * n;
+    double* wi = col(i);
+    const int* p0 = ancestors + offsets[i] + 1;
+    const int* p1 = ancestors + offsets[i + 1];
+    int r = 0;
+    for (; r + 16 <= ld; r += 16) {
+      __m256d a0 = _mm256_loadu_pd(wi + r), a1 = _mm256_loadu_pd(wi + r + 4);
+      __m256d a2 = _mm256_loadu_pd(wi + r + 8), a3 = _mm256_loadu_pd(wi + r + 12);
+      for (const int* p = p0; p < p1; ++p) {
+        const __m256d l = _mm256_set1_pd(hi[*p]);
+        const double* wp = col(*p) + r;
+        a0 = _mm256_fnmadd_pd(l, _mm256_loadu_pd(wp), a0);
+        a1 = _mm256_fnmadd_pd(l, _mm256_loadu_pd(wp + 4), a1);
+        a2 = _mm256_fnmadd_pd(l, _mm256_loadu_pd(wp + 8), a2);
+        a3 = _mm256_fnmadd_pd(l, _mm256_loadu_pd(wp + 12), a3);
+      }
+      _mm256_storeu_pd(wi + r, a0);
+      _mm256_storeu_pd(wi + r + 4, a1);
+      _mm256_storeu_pd(wi + r + 8, a2);
+      _mm256_storeu_pd(wi + r + 12, a3);
+    }
+    for (; r < ld; r += 4) {
+      __m256d a = _mm256_loadu_pd(wi + r);
+      for (const int* p = p0; p < p1; ++p) a = _mm256_fnmadd_pd(_mm256_set1_pd(hi[*p]), _mm256_loadu_pd(col(*p) + r), a);
+      _mm256_storeu_pd(wi + r, a);
     }
   }
 }
 
-// Y ← −Minv X for X with the tree pattern (X(i, j) ≠ 0 only if one of i, j is an ancestor of
-// the other): one column axpy per structural non-zero, for both X's at once.
-template <typename T>
-void minus_minv_times_tree(const MatX<T>& Minv, const MatX<T>& Xq, const MatX<T>& Xv, const int* ancestors,
-                           const int* offsets, MatX<T>& Yq, MatX<T>& Yv) {
-  const int n = static_cast<int>(Minv.rows());
-  Yq.setZero();
-  Yv.setZero();
-  for (int k = 0; k < n; ++k) {
-    for (const int* p = ancestors + offsets[k]; p < ancestors + offsets[k + 1]; ++p) {
-      const int a = *p;
-      Yq.col(a).noalias() -= Xq(k, a) * Minv.col(k);
-      Yv.col(a).noalias() -= Xv(k, a) * Minv.col(k);
-      if (a == k) continue;
-      Yq.col(k).noalias() -= Xq(a, k) * Minv.col(a);
-      Yv.col(k).noalias() -= Xv(a, k) * Minv.col(a);
-    }
+void tree_ltdl_solve_rows(const MatX<double>& H, const int* ancestors, const int* offsets, MatX<double>& W) {
+  static const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  if (avx2) {
+    tree_ltdl_solve_rows_avx2(H, ancestors, offsets, W);
+  } else {
+    tree_ltdl_solve_rows<double>(H, ancestors, offsets, W);
   }
 }
+#endif
 
 }  // namespace
 
@@ -64,6 +123,7 @@ ForwardDynamicsDerivatives<T>::ForwardDynamicsDerivatives(const Mechanism& mecha
   dvdot_dtau.setZero(nv, nv);
   vdot.setZero(nv);
   factor.setZero(nv, nv);
+  rhs_rows.setZero((3 * nv + 3) / 4 * 4, nv);  // rows padded to whole 4-vectors
 }
 
 template <typename T>
@@ -81,8 +141,16 @@ void forward_dynamics_derivatives(MechanismState<T>& state, const VecX<T>& tau, 
   out.vdot = tau - id.tau;
   tree_ltdl_solve(out.factor, ancestors, offsets, out.vdot.data());
   detail::rnea_derivatives_acceleration_terms(state, out.vdot.data(), id, external, true);  // ∂τ/∂q
-  inverse_from_factor(out.factor, ancestors, offsets, out.dvdot_dtau);
-  minus_minv_times_tree(out.dvdot_dtau, id.dtau_dq, id.dtau_dv, ancestors, offsets, out.dvdot_dq, out.dvdot_dv);
+  // [∂v̇/∂q ∂v̇/∂v M⁻¹] = M⁻¹ [−∂τ/∂q −∂τ/∂v 1], solved as rows.
+  const int nv = m.nv();
+  MatX<T>& W = out.rhs_rows;
+  W.topRows(nv).noalias() = -id.dtau_dq.transpose();
+  W.middleRows(nv, nv).noalias() = -id.dtau_dv.transpose();
+  W.middleRows(2 * nv, nv).setIdentity();
+  tree_ltdl_solve_rows(out.factor, ancestors, offsets, W);
+  out.dvdot_dq.noalias() = W.topRows(nv).transpose();
+  out.dvdot_dv.noalias() = W.middleRows(nv, nv).transpose();
+  out.dvdot_dtau = W.middleRows(2 * nv, nv);  // symmetric
 }
 
 template struct ForwardDynamicsDerivatives<double>;

@@ -3,8 +3,8 @@
 // with ∂τ/∂(q, v) the RNEA derivatives (inverse_dynamics_derivatives.h) evaluated at
 // v̇ = FD(q, v, τ) (differentiate ID(q, v, FD(q, v, τ)) = τ). One call: the v̇-free part of
 // the RNEA derivatives (which yields M), the bias, the tree-sparse LᵀDL factor of M
-// (Featherstone 2005) for v̇ and M⁻¹, the v̇-dependent part, then the products, which use
-// that ∂τ/∂(q, v) only couple ancestors and descendants.
+// (Featherstone 2005) for v̇, the v̇-dependent part, then one tree-sparse solve with the
+// factor for the 3 nv right-hand sides [−∂τ/∂q −∂τ/∂v 1] at once.
 // Reference: Carpentier & Mansard, "Analytical derivatives of rigid body dynamics
 // algorithms", RSS 2018, §IV. The same q-tangent convention as inverse_dynamics_derivatives.h.
 #pragma once
@@ -26,7 +26,8 @@ struct ForwardDynamicsDerivatives {
   InverseDynamicsDerivatives<T> id;
 
   // Workspace.
-  MatX<T> factor;  ///< LᵀDL factor of M (tree_cholesky.h layout)
+  MatX<T> factor;    ///< LᵀDL factor of M (tree_cholesky.h layout)
+  MatX<T> rhs_rows;  ///< 3nv × nv: column i = row i of the right-hand sides [−∂τ/∂q −∂τ/∂v 1]
 };
 
 /// v̇ and its derivatives at (state.q, state.v, tau) into `out`, with optional external

@@ -29,52 +29,70 @@
 namespace robodyn {
 namespace detail {
 
-// 6-vector spatial algebra on [angular; linear] (fixed size, written out).
+// 6-vector spatial algebra on [angular; linear], written out on scalars and forced inline:
+// at -O2 GCC keeps Eigen's 3-vector cross products as calls (kernels.h has the same reason).
 template <typename T>
-inline Vec6<T> cross_motion(const Vec6<T>& m, const Vec6<T>& s) {  // m × s
-  const Vec3<T> w = m.template head<3>(), v = m.template tail<3>();
-  const Vec3<T> sw = s.template head<3>(), sv = s.template tail<3>();
-  Vec6<T> out;
-  out.template head<3>() = w.cross(sw);
-  out.template tail<3>() = w.cross(sv) + v.cross(sw);
+[[gnu::always_inline]] inline void cross3_add(const T* a, const T* b, T* out) {  // out += a × b
+  out[0] += a[1] * b[2] - a[2] * b[1];
+  out[1] += a[2] * b[0] - a[0] * b[2];
+  out[2] += a[0] * b[1] - a[1] * b[0];
+}
+
+template <typename T>
+[[gnu::always_inline]] inline Vec6<T> cross_motion(const Vec6<T>& m, const Vec6<T>& s) {  // m × s
+  Vec6<T> out = Vec6<T>::Zero();
+  cross3_add(m.data(), s.data(), out.data());
+  cross3_add(m.data(), s.data() + 3, out.data() + 3);
+  cross3_add(m.data() + 3, s.data(), out.data() + 3);
   return out;
 }
 
 template <typename T>
-inline Vec6<T> cross_force(const Vec6<T>& m, const Vec6<T>& f) {  // m ×* f
-  const Vec3<T> w = m.template head<3>(), v = m.template tail<3>();
-  const Vec3<T> fa = f.template head<3>(), fl = f.template tail<3>();
-  Vec6<T> out;
-  out.template head<3>() = w.cross(fa) + v.cross(fl);
-  out.template tail<3>() = w.cross(fl);
+[[gnu::always_inline]] inline Vec6<T> cross_force(const Vec6<T>& m, const Vec6<T>& f) {  // m ×* f
+  Vec6<T> out = Vec6<T>::Zero();
+  cross3_add(m.data(), f.data(), out.data());
+  cross3_add(m.data() + 3, f.data() + 3, out.data());
+  cross3_add(m.data(), f.data() + 3, out.data() + 3);
   return out;
 }
 
 template <typename T>
-inline Vec6<T> inertia_mul(const SpatialInertia<T>& I, const Vec6<T>& x) {  // I x
-  const Vec3<T> w = x.template head<3>(), v = x.template tail<3>();
+[[gnu::always_inline]] inline Vec6<T> inertia_mul(const SpatialInertia<T>& I, const Vec6<T>& x) {  // I x
+  const T* i = I.I.data();
+  const T* h = I.h.data();
+  const T* w = x.data();
+  const T* v = x.data() + 3;
   Vec6<T> out;
-  out.template head<3>() = I.I * w + I.h.cross(v);
-  out.template tail<3>() = I.mass * v - I.h.cross(w);
+  T* o = out.data();
+  o[0] = i[0] * w[0] + i[3] * w[1] + i[6] * w[2] + h[1] * v[2] - h[2] * v[1];
+  o[1] = i[1] * w[0] + i[4] * w[1] + i[7] * w[2] + h[2] * v[0] - h[0] * v[2];
+  o[2] = i[2] * w[0] + i[5] * w[1] + i[8] * w[2] + h[0] * v[1] - h[1] * v[0];
+  o[3] = I.mass * v[0] - (h[1] * w[2] - h[2] * w[1]);
+  o[4] = I.mass * v[1] - (h[2] * w[0] - h[0] * w[2]);
+  o[5] = I.mass * v[2] - (h[0] * w[1] - h[1] * w[0]);
   return out;
 }
 
 // İ = V ×* I − I V× on the parameters: ṁ = 0, ḣ = m v + ω × h,
 // İ₃ = ω̂ I₃ − I₃ ω̂ − h vᵀ − v hᵀ + 2 (v·h) 1 (symmetric).
 template <typename T>
-inline void inertia_rate(const SpatialInertia<T>& I, const Vec6<T>& V, SpatialInertia<T>& out) {
-  const Vec3<T> w = V.template head<3>(), v = V.template tail<3>();
-  Mat3<T> A;  // ω̂ I₃, column by column
-  for (int c = 0; c < 3; ++c) A.col(c) = w.cross(Vec3<T>(I.I.col(c)));
-  const T vh2 = T(2) * v.dot(I.h);
+[[gnu::always_inline]] inline void inertia_rate(const SpatialInertia<T>& I, const Vec6<T>& V, SpatialInertia<T>& out) {
+  const T* w = V.data();
+  const T* v = V.data() + 3;
+  const T* h = I.h.data();
+  T A[9] = {};  // ω̂ I₃, column-major
+  for (int c = 0; c < 3; ++c) cross3_add(w, I.I.data() + 3 * c, A + 3 * c);
+  const T vh2 = T(2) * (v[0] * h[0] + v[1] * h[1] + v[2] * h[2]);
+  T* o = out.I.data();
   for (int r = 0; r < 3; ++r)
     for (int c = r; c < 3; ++c) {
-      T x = A(r, c) + A(c, r) - I.h[r] * v[c] - v[r] * I.h[c];
+      T x = A[3 * c + r] + A[3 * r + c] - h[r] * v[c] - v[r] * h[c];
       if (r == c) x += vh2;
-      out.I(r, c) = x;
-      out.I(c, r) = x;
+      o[3 * c + r] = x;
+      o[3 * r + c] = x;
     }
-  out.h = I.mass * v + w.cross(I.h);
+  out.h = I.mass * Vec3<T>(v[0], v[1], v[2]);
+  cross3_add(w, h, out.h.data());
   out.mass = T(0);
 }
 
