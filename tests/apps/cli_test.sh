@@ -61,6 +61,40 @@ world=$("$robodyn" info "$tmp/atlas_world.urdf" --json --timing-samples 0)
 kept=$("$robodyn" convert "$models/atlas/atlas.urdf" "$tmp/atlas_kept.urdf" --json)
 [[ $(json_get .bodies <<<"$kept") == 71 ]] || fail "convert keeps fixed joints by default"
 expect_error 'cannot open' "$robodyn" convert "$models/atlas/atlas.urdf" "$tmp/no/such/dir/x.urdf"
+# Loop joints: the floating Strandbeest with its fixed joints kept (RBD.jl's model) closes its
+# 42 loops; dynamics prints λ and K v̇ + k; a loop that cannot close is reported.
+beest=$("$robodyn" info "$models/strandbeest/Strandbeest.urdf" --floating --keep-fixed-joints --close-loops --json --timing-samples 0)
+[[ $(json_get .num_joints <<<"$beest") == 92 ]] || fail "Strandbeest tree joints"
+[[ $(json_get .num_loop_joints <<<"$beest") == 42 ]] || fail "Strandbeest loop joints"
+[[ $(json_get .num_loop_constraints <<<"$beest") == 210 ]] || fail "Strandbeest loop constraint rows"
+[[ $(json_get .loop_closure.converged <<<"$beest") == true ]] || fail "Strandbeest loops do not close"
+node -e "const d=JSON.parse(require('fs').readFileSync(0,'utf8')); process.exit(d.loop_closure.residual < 1e-9 ? 0 : 1)" <<<"$beest" || fail "Strandbeest closure residual"
+text=$("$robodyn" info "$models/strandbeest/Strandbeest.urdf" --close-loops --timing-samples 0)
+grep -q 'loop closure from the zero configuration: residual' <<<"$text" || fail "info --close-loops text"
+echo '{}' >"$tmp/zero.json"
+bdyn=$("$robodyn" dynamics "$models/strandbeest/Strandbeest.urdf" --state "$tmp/zero.json" --close-loops --no-baumgarte --json)
+node -e "
+const d = JSON.parse(require('fs').readFileSync(0, 'utf8')).loop_constraints;
+const ok = d.lambda.length === 210 && d.lambda_names[0].endsWith('[0]') && d.constraint_residual_norm < 1e-9 &&
+           d.rank === 72 && d.lambda.some(x => Math.abs(x) > 1e-3);
+if (!ok) { console.error(JSON.stringify(d).slice(0, 300)); process.exit(1); }" <<<"$bdyn" || fail "Strandbeest constrained dynamics"
+text=$("$robodyn" dynamics "$models/strandbeest/Strandbeest.urdf" --state "$tmp/zero.json")
+grep -q '^loop constraints (210 rows' <<<"$text" || fail "dynamics text output with loops"
+cat >"$tmp/open_loop.urdf" <<'URDF'
+<robot name="open_loop">
+  <link name="base"/>
+  <link name="arm"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <joint name="hinge" type="continuous"><parent link="base"/><child link="arm"/><axis xyz="0 1 0"/></joint>
+  <loop_joint name="unreachable" type="continuous"><axis xyz="0 1 0"/>
+    <link1 link="base" rpy="0 0 0" xyz="5 0 0"/><link2 link="arm" rpy="0 0 0" xyz="1 0 0"/></loop_joint>
+</robot>
+URDF
+open=$("$robodyn" info "$tmp/open_loop.urdf" --close-loops --json --timing-samples 0)
+[[ $(json_get .loop_closure.converged <<<"$open") == false ]] || fail "an unreachable loop reports converged"
+[[ $(json_get .loop_closure.worst_loop_joint <<<"$open") == '"unreachable"' ]] || fail "worst loop joint"
+expect_error "do not close.*unreachable" "$robodyn" dynamics "$tmp/open_loop.urdf" --state "$tmp/zero.json" --close-loops
+sed 's/link="arm" rpy/link="arn" rpy/' "$tmp/open_loop.urdf" >"$tmp/bad_loop.urdf"
+expect_error 'bad_loop.urdf:5:.*arn' "$robodyn" info "$tmp/bad_loop.urdf"
 # view: serves the page and its bundle on 127.0.0.1, then exits after --duration.
 "$robodyn" view "$models/atlas/atlas.urdf" --floating --port 0 --duration 20 --json >"$tmp/view.json" 2>/dev/null &
 view_pid=$!

@@ -1,6 +1,9 @@
 // `robodyn dynamics <urdf> --state state.json`: every dynamics quantity at one state, with
 // coordinate names. state.json: {"q": [...], "v": [...], "vdot": [...], "tau": [...]} in
 // robodyn's conventions (missing v, vdot, tau are zeros; missing q is the zero configuration).
+// With loop joints, v̇(τ) is the constrained forward dynamics (Baumgarte-stabilized unless
+// --no-baumgarte) and the output adds λ and the constraint residual K v̇ + k; --close-loops
+// projects q onto the loop constraints first.
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -9,6 +12,7 @@
 #include "apps/robodyn/command_registry.h"
 #include "robodyn/common/error.h"
 #include "robodyn/dynamics/dynamics.h"
+#include "robodyn/dynamics/loop_constraints.h"
 #include "robodyn/model/joint_kinematics.h"
 #include "robodyn/model/urdf_mechanism.h"
 
@@ -19,7 +23,7 @@ using json = nlohmann::json;
 
 struct DynamicsOptions {
   std::string urdf, state_file;
-  bool floating = false, json = false;
+  bool floating = false, json = false, close_loops = false, no_baumgarte = false;
 };
 
 VecX<double> read_vector(const json& doc, const char* key, int expected, const std::string& file,
@@ -71,6 +75,14 @@ void run_dynamics(const DynamicsOptions& o) {
       throw Error(o.state_file + ": the quaternion of joint '" + j.name + "' (q[" +
                   std::to_string(j.q_index) + "..]) is not normalized; expected a unit quaternion");
   state.set_q(q);
+  json closure = nullptr;
+  if (o.close_loops && !m.loop_joints().empty()) {
+    const LoopClosureReport r = close_loops_report(state, 1e-12, 200);
+    if (!r.converged)
+      throw Error("--close-loops: the loops do not close from the given q (residual " + std::to_string(r.residual) +
+                  ", worst loop joint '" + r.worst_loop_joint + "')");
+    closure = {{"residual", r.residual}, {"iterations", r.iterations}, {"q", vector_json(state.q())}};
+  }
   state.set_v(read_vector(doc, "v", m.nv(), o.state_file, zero_v));
   const VecX<double> vdot = read_vector(doc, "vdot", m.nv(), o.state_file, zero_v);
   const VecX<double> tau = read_vector(doc, "tau", m.nv(), o.state_file, zero_v);
@@ -79,6 +91,25 @@ void run_dynamics(const DynamicsOptions& o) {
   VecX<double> id(m.nv());
   inverse_dynamics(state, result, vdot, id);
   forward_dynamics_aba(state, result, tau);
+  json loops = nullptr;
+  if (!m.loop_joints().empty()) {
+    ConstrainedDynamicsWorkspace<double> w(m);
+    constrained_forward_dynamics(state, result, tau, w, {.stabilize = !o.no_baumgarte});
+    json names = json::array();
+    for (size_t j = 0; j < m.loop_joints().size(); ++j)
+      for (int r = w.row_begin[j]; r < w.row_begin[j + 1]; ++r)
+        names.push_back(m.loop_joints()[j].name + "[" + std::to_string(r - w.row_begin[j]) + "]");
+    const VecX<double> residual = w.K * result.vdot + w.k;
+    loops = {{"baumgarte", !o.no_baumgarte},
+             {"lambda_names", names},
+             {"lambda", vector_json(w.lambda)},
+             {"constraint_residual", vector_json(residual)},
+             {"constraint_residual_norm", residual.norm()},
+             {"stabilized_residual_norm", (w.K * result.vdot + w.k_s).norm()},
+             {"loop_error_norm", w.e.norm()},
+             {"rank", w.rank}};
+    if (!closure.is_null()) loops["loop_closure"] = closure;
+  }
   Mat6X<double> A_G;
   centroidal_momentum_matrix(state, A_G);
   const Vec3<double> com = center_of_mass(state);
@@ -91,7 +122,8 @@ void run_dynamics(const DynamicsOptions& o) {
               {"kinetic_energy", kinetic_energy(state)},
               {"potential_energy", gravitational_potential_energy(state)},
               {"center_of_mass", {com.x(), com.y(), com.z()}},
-              {"centroidal_momentum_matrix", matrix_json(A_G)}};
+              {"centroidal_momentum_matrix", matrix_json(A_G)},
+              {"loop_constraints", loops}};
   if (o.json) {
     std::cout << out.dump(2) << "\n";
     return;
@@ -104,6 +136,15 @@ void run_dynamics(const DynamicsOptions& o) {
   for (int i = 0; i < m.nv(); ++i)
     std::cout << std::setw(24) << m.v_names()[i] << std::setw(16) << result.bias[i] << std::setw(16)
               << id[i] << std::setw(16) << result.vdot[i] << result.mass_matrix(i, i) << "\n";
+  if (!loops.is_null()) {
+    std::cout << "loop constraints (" << loops["lambda"].size() << " rows, rank " << loops["rank"].get<int>()
+              << (o.no_baumgarte ? ", no Baumgarte" : ", Baumgarte PD(100, 20)") << "): |K vdot + k| "
+              << loops["constraint_residual_norm"].get<double>() << ", |K vdot + k_s| "
+              << loops["stabilized_residual_norm"].get<double>() << ", loop error " << loops["loop_error_norm"].get<double>()
+              << "\n" << std::setw(32) << "lambda" << "value\n";
+    for (size_t r = 0; r < loops["lambda"].size(); ++r)
+      std::cout << std::setw(32) << loops["lambda_names"][r].get<std::string>() << loops["lambda"][r].get<double>() << "\n";
+  }
   std::cout << "(--json prints the full mass matrix and centroidal momentum matrix)\n";
 }
 
@@ -113,6 +154,8 @@ void setup_dynamics(CLI::App& app) {
   cmd->add_option("urdf", o.urdf, "URDF file")->required();
   cmd->add_option("--state", o.state_file, "JSON file with q, v, vdot, tau")->required();
   cmd->add_flag("--floating", o.floating, "Attach the root link by a floating joint");
+  cmd->add_flag("--close-loops", o.close_loops, "Project q onto the loop constraints first");
+  cmd->add_flag("--no-baumgarte", o.no_baumgarte, "Constrained dynamics without Baumgarte stabilization");
   cmd->add_flag("--json", o.json, "Print one JSON document");
   cmd->callback([] { run_dynamics(o); });
 }

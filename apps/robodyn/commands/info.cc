@@ -1,5 +1,6 @@
-// `robodyn info <urdf>`: a model summary (bodies, joints, coordinates, mass, centre of mass)
-// and a few dynamics timings on random states.
+// `robodyn info <urdf>`: a model summary (bodies, joints, loop joints, coordinates, mass,
+// centre of mass) and a few dynamics timings on random states; `--close-loops` projects the
+// zero configuration onto the loop constraints and reports the residual.
 #include <algorithm>
 #include <chrono>
 #include <iomanip>
@@ -9,6 +10,7 @@
 
 #include "apps/robodyn/command_registry.h"
 #include "robodyn/dynamics/dynamics.h"
+#include "robodyn/dynamics/loop_constraints.h"
 #include "robodyn/model/urdf_mechanism.h"
 
 namespace {
@@ -21,6 +23,7 @@ struct InfoOptions {
   bool floating = false;
   bool keep_fixed = false;
   bool json = false;
+  bool close_loops = false;
   int timing_samples = 2000;
 };
 
@@ -66,6 +69,22 @@ void run_info(const InfoOptions& o) {
       {"inverse_dynamics_us", median_us(state, o.timing_samples, [&] { inverse_dynamics(state, result, tau, out); })},
       {"forward_dynamics_aba_us", median_us(state, o.timing_samples, [&] { forward_dynamics_aba(state, result, tau); })},
   };
+  json loops = json::array();
+  for (const LoopJoint& l : m.loop_joints())
+    loops.push_back({{"name", l.name}, {"type", joint_type_name(l.type)}, {"body1", m.body(l.body1).name},
+                     {"body2", m.body(l.body2).name}});
+  json closure = nullptr;
+  if (!m.loop_joints().empty()) {
+    ConstrainedDynamicsWorkspace<double> w(m);
+    timings["constrained_forward_dynamics_us"] =
+        median_us(state, o.timing_samples, [&] { constrained_forward_dynamics(state, result, tau, w); });
+    if (o.close_loops) {
+      state.set_zero();
+      const LoopClosureReport r = close_loops_report(state, 1e-12, 200);
+      closure = {{"residual", r.residual}, {"iterations", r.iterations}, {"converged", r.converged},
+                 {"worst_loop_joint", r.worst_loop_joint}, {"worst_error", r.worst_error}};
+    }
+  }
   json bodies = json::array(), joints = json::array();
   for (const Body& b : m.bodies())
     bodies.push_back({{"name", b.name}, {"mass", b.inertia.mass},
@@ -79,7 +98,9 @@ void run_info(const InfoOptions& o) {
               {"nq", m.nq()}, {"nv", m.nv()}, {"total_mass", m.total_mass()},
               {"center_of_mass", {com.x(), com.y(), com.z()}},
               {"q_names", m.q_names()}, {"v_names", m.v_names()},
-              {"bodies", bodies}, {"joints", joints}, {"timings", timings},
+              {"bodies", bodies}, {"joints", joints}, {"num_loop_joints", m.loop_joints().size()},
+              {"num_loop_constraints", num_loop_constraints(m)}, {"loop_joints", loops},
+              {"loop_closure", closure}, {"timings", timings},
               {"warnings", m.warnings()}};
   if (o.json) {
     std::cout << doc.dump(2) << "\n";
@@ -94,12 +115,25 @@ void run_info(const InfoOptions& o) {
   for (const Joint& j : m.joints())
     std::cout << "    " << std::left << std::setw(28) << j.name << std::setw(10) << joint_type_name(j.type)
               << m.body(j.parent).name << " -> " << m.body(j.child).name << "\n";
+  if (!m.loop_joints().empty()) {
+    std::cout << "  loop joints: " << m.loop_joints().size() << " (" << num_loop_constraints(m) << " constraint rows)\n";
+    for (const LoopJoint& l : m.loop_joints())
+      std::cout << "    " << std::setw(28) << l.name << std::setw(10) << joint_type_name(l.type) << m.body(l.body1).name
+                << " <-> " << m.body(l.body2).name << "\n";
+  }
+  if (!closure.is_null()) {
+    std::cout << std::scientific << std::setprecision(3) << "  loop closure from the zero configuration: residual "
+              << closure["residual"].get<double>() << " after " << closure["iterations"].get<int>() << " iterations"
+              << (closure["converged"].get<bool>() ? "" : " (not closed; worst loop joint " +
+                                                          closure["worst_loop_joint"].get<std::string>() + ")")
+              << "\n" << std::fixed << std::setprecision(4);
+  }
   std::cout << "  q: ";
   for (const auto& n : m.q_names()) std::cout << n << " ";
   std::cout << "\n  v: ";
   for (const auto& n : m.v_names()) std::cout << n << " ";
   std::cout << "\n  timings (median per call, new random state each call):\n";
-  for (auto& [k, v] : timings.items()) std::cout << "    " << std::setw(26) << k << v.get<double>() << "\n";
+  for (auto& [k, v] : timings.items()) std::cout << "    " << std::setw(34) << k << v.get<double>() << "\n";
   for (const auto& w : m.warnings()) std::cerr << "warning: " << w << "\n";
 }
 
@@ -110,6 +144,8 @@ void setup_info(CLI::App& app) {
   cmd->add_flag("--floating", o.floating, "Attach the root link by a floating joint");
   cmd->add_flag("--keep-fixed-joints", o.keep_fixed, "Do not merge fixed joints");
   cmd->add_option("--timing-samples", o.timing_samples, "Calls per timing (0: skip)")->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--close-loops", o.close_loops,
+                 "Project the zero configuration onto the loop constraints and report the residual");
   cmd->add_flag("--json", o.json, "Print one JSON document");
   cmd->callback([] { run_info(o); });
 }
