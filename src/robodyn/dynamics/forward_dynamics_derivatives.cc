@@ -134,23 +134,31 @@ void forward_dynamics_derivatives(MechanismState<T>& state, const VecX<T>& tau, 
   const int* ancestors = m.dof_ancestors().data();
   const int* offsets = m.dof_ancestor_offsets().data();
   InverseDynamicsDerivatives<T>& id = out.id;
-  detail::rnea_derivatives_velocity_terms(state, id);                           // M, ∂τ/∂v
+  const int nv = m.nv();
+  // The right-hand sides [−∂τ/∂q −∂τ/∂v 1] as rows: the passes write the first two blocks
+  // transposed as they go (entries off the tree pattern stay zero).
+  MatX<T>& W = out.rhs_rows;
+  W.setZero();
+  for (int i = 0; i < nv; ++i) W(2 * nv + i, i) = T(1);
+  detail::rnea_derivatives_velocity_terms(state, id, &W);                             // M, ∂τ/∂v
   detail::rnea_derivatives_acceleration_terms<T>(state, nullptr, id, external, false);  // c
   out.factor = id.mass_matrix;
   tree_ltdl_factor(out.factor, ancestors, offsets);
   out.vdot = tau - id.tau;
   tree_ltdl_solve(out.factor, ancestors, offsets, out.vdot.data());
-  detail::rnea_derivatives_acceleration_terms(state, out.vdot.data(), id, external, true);  // ∂τ/∂q
-  // [∂v̇/∂q ∂v̇/∂v M⁻¹] = M⁻¹ [−∂τ/∂q −∂τ/∂v 1], solved as rows.
-  const int nv = m.nv();
-  MatX<T>& W = out.rhs_rows;
-  W.topRows(nv).noalias() = -id.dtau_dq.transpose();
-  W.middleRows(nv, nv).noalias() = -id.dtau_dv.transpose();
-  W.middleRows(2 * nv, nv).setIdentity();
+  detail::rnea_derivatives_acceleration_terms(state, out.vdot.data(), id, external, true, &W);  // ∂τ/∂q
   tree_ltdl_solve_rows(out.factor, ancestors, offsets, W);
-  out.dvdot_dq.noalias() = W.topRows(nv).transpose();
-  out.dvdot_dv.noalias() = W.middleRows(nv, nv).transpose();
-  out.dvdot_dtau = W.middleRows(2 * nv, nv);  // symmetric
+  // Back to columns: dvdot_dq(i, j) = W(j, i); M⁻¹ is symmetric, so its block copies as is.
+  const std::ptrdiff_t ld = W.rows();
+  const T* w = W.data();
+  T* yq = out.dvdot_dq.data();
+  T* yv = out.dvdot_dv.data();
+  for (int i = 0; i < nv; ++i)
+    for (int j = 0; j < nv; ++j) {
+      yq[static_cast<std::ptrdiff_t>(j) * nv + i] = w[i * ld + j];
+      yv[static_cast<std::ptrdiff_t>(j) * nv + i] = w[i * ld + nv + j];
+    }
+  out.dvdot_dtau = W.middleRows(2 * nv, nv);
 }
 
 template struct ForwardDynamicsDerivatives<double>;

@@ -97,9 +97,11 @@ template <typename T>
 }
 
 // Part 1, independent of v̇: composites Ic, İc, Hc, the columns ψ, β, P, Q, K, and from them
-// M and ∂τ/∂v.
+// M and ∂τ/∂v. With `W` (the forward-dynamics derivatives' right-hand sides), also
+// W(nv + c, r) = −∂τ_r/∂v_c, so that no transposed copy is needed there.
 template <typename T>
-void rnea_derivatives_velocity_terms(MechanismState<T>& state, InverseDynamicsDerivatives<T>& d) {
+void rnea_derivatives_velocity_terms(MechanismState<T>& state, InverseDynamicsDerivatives<T>& d,
+                                     MatX<T>* W = nullptr) {
   const Mechanism& m = state.mechanism();
   const int nb = m.num_bodies();
   const int* parent = m.parent_bodies().data();
@@ -111,6 +113,7 @@ void rnea_derivatives_velocity_terms(MechanismState<T>& state, InverseDynamicsDe
   const SpatialInertia<T>* I = state.world_inertias().data();
   const Motion<T>* V = state.world_twists().data();
   const Mat6X<T>& S = state.S_W();
+  const int nv = m.nv();
   for (int b = 1; b < nb; ++b) {
     const Vec6<T> Vb = V[b].vector(), Vp = V[parent[b]].vector(), Vsum = Vb + Vp;
     d.Ic[b] = I[b];
@@ -143,10 +146,13 @@ void rnea_derivatives_velocity_terms(MechanismState<T>& state, InverseDynamicsDe
         const T Mak = Sa.dot(Pk);
         d.mass_matrix(a, k) = Mak;
         d.mass_matrix(k, a) = Mak;
-        d.dtau_dv(k, a) = Pk.dot(d.beta.col(a)) + Qk.dot(Sa);
+        const T x = Pk.dot(d.beta.col(a)) + Qk.dot(Sa);
+        d.dtau_dv(k, a) = x;
+        if (W != nullptr) (*W)(nv + a, k) = -x;
         if (a == k) continue;
-        d.dtau_dv(a, k) = dof_body[a] == b ? T(d.P.col(a).dot(d.beta.col(k)) + d.Q.col(a).dot(S.col(k)))
-                                           : T(Sa.dot(Kk));
+        const T y = dof_body[a] == b ? T(d.P.col(a).dot(d.beta.col(k)) + d.Q.col(a).dot(S.col(k))) : T(Sa.dot(Kk));
+        d.dtau_dv(a, k) = y;
+        if (W != nullptr) (*W)(nv + k, a) = -y;
       }
     }
     const int pb = parent[b];
@@ -159,11 +165,13 @@ void rnea_derivatives_velocity_terms(MechanismState<T>& state, InverseDynamicsDe
 }
 
 // Part 2, at v̇ (null: v̇ = 0): accelerations, subtree forces, τ, and with `derivatives`
-// the columns α, G, E and ∂τ/∂q. Needs part 1's composites.
+// the columns α, G, E and ∂τ/∂q (with `W`, also W(c, r) = −∂τ_r/∂q_c). Needs part 1's
+// composites.
 template <typename T>
 void rnea_derivatives_acceleration_terms(MechanismState<T>& state, const T* vdot,
                                          InverseDynamicsDerivatives<T>& d,
-                                         ExternalWrenches<T> external, bool derivatives) {
+                                         ExternalWrenches<T> external, bool derivatives,
+                                         MatX<T>* W = nullptr) {
   const Mechanism& m = state.mechanism();
   const int nb = m.num_bodies();
   const int* parent = m.parent_bodies().data();
@@ -216,13 +224,17 @@ void rnea_derivatives_acceleration_terms(MechanismState<T>& state, const T* vdot
           T x = Pk.dot(d.alpha.col(a)) + Qk.dot(d.psi.col(a));
           if (has_external) x += Ek.dot(S.col(a));
           d.dtau_dq(k, a) = x;
+          if (W != nullptr) (*W)(a, k) = -x;
           if (a == k) continue;
           if (dof_body[a] == b) {
             T y = d.P.col(a).dot(d.alpha.col(k)) + d.Q.col(a).dot(d.psi.col(k));
             if (has_external) y += d.E.col(a).dot(S.col(k));
             d.dtau_dq(a, k) = y;
+            if (W != nullptr) (*W)(k, a) = -y;
           } else {
-            d.dtau_dq(a, k) = S.col(a).dot(Gk);
+            const T y = S.col(a).dot(Gk);
+            d.dtau_dq(a, k) = y;
+            if (W != nullptr) (*W)(k, a) = -y;
           }
         }
       }
