@@ -10,6 +10,7 @@
 #include <cmath>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <optional>
 #include <thread>
@@ -68,6 +69,15 @@ void set_realtime_priority(int priority) {
   if (sched_setscheduler(0, SCHED_FIFO, &param) != 0)
     std::cerr << "robodyn: warning: cannot run at real-time priority (SCHED_FIFO " << priority
               << "): " << std::strerror(errno) << "; running at normal priority" << std::endl;
+}
+
+void pin_to_cpu(int cpu) {
+  if (cpu < 0) return;
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  if (sched_setaffinity(0, sizeof set, &set) != 0)
+    std::cerr << "robodyn: warning: cannot pin to CPU " << cpu << ": " << std::strerror(errno) << std::endl;
 }
 
 namespace {
@@ -185,6 +195,7 @@ nlohmann::json run_balance(const BalanceRunOptions& o) {
   if (!(o.duration >= 0)) throw Error("--duration must be ≥ 0 s");
   const std::string urdf = o.urdf.empty() ? default_atlas_urdf() : o.urdf;
   set_realtime_priority(o.rt_priority);
+  pin_to_cpu(o.cpu);
   AtlasScene scene(urdf);
   MechanismState<double>& state = scene.state;
   const int nv = scene.mechanism.nv();
@@ -216,7 +227,7 @@ nlohmann::json run_balance(const BalanceRunOptions& o) {
     digital = lockstep.get();
     if (o.spawn_controller)
       child.start({"balance-controller", "--lcm", o.lcm_url, "--controller", o.controller, "--urdf", urdf,
-                   "--rt-priority", std::to_string(o.rt_priority)});
+                   "--rt-priority", std::to_string(o.rt_priority), "--cpu", std::to_string(o.cpu)});
   }
   PushOptions push;
   push.body = scene.mechanism.find_body("pelvis");
@@ -305,6 +316,7 @@ nlohmann::json run_balance(const BalanceRunOptions& o) {
       {"stale_commands", link ? link->stale_commands() : 0},
       {"push", {{"force", o.push}, {"start", o.push_time}, {"duration", o.push_duration}, {"body", "pelvis"}}},
       {"rt_priority", o.rt_priority},
+      {"cpu", o.cpu},
       {"realtime", so.realtime_rate},
       {"wall_time", result.wall_time},
       {"startup_time", startup},
@@ -313,6 +325,12 @@ nlohmann::json run_balance(const BalanceRunOptions& o) {
       {"status", simulation_status_name(result.status)},
       {"message", result.message}};
   if (o.spawn_controller) doc["controller_exit_code"] = controller_exit;
+  if (!o.cycle_log.empty()) {
+    std::ofstream log(o.cycle_log);
+    for (double us : (link ? link->cycle_times() : timed->times()).samples()) log << us << "\n";
+    if (!log) throw Error("cannot write the control-cycle times to " + o.cycle_log);
+    doc["cycle_log"] = o.cycle_log;
+  }
 
   if (robot && anim_t.size() >= 2) {
     robot->set_configuration(state);

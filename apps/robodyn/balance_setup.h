@@ -57,11 +57,17 @@ struct BalanceRunOptions {
   double realtime = 0.0;             ///< pace to this multiple of real time (0: as fast as possible)
   bool quiet = false;                ///< no progress/viewer lines on stdout (JSON mode)
   int rt_priority = 0;               ///< > 0: SCHED_FIFO at this priority (this and the controller process)
+  int cpu = -1;                      ///< ≥ 0: pin this and the controller process to this CPU
+  std::string cycle_log;             ///< non-empty: write every control-cycle time [µs] here, one a line
 };
 
 /// Best effort: SCHED_FIFO at `priority` for this process (inherited by children); prints a
 /// warning and carries on at normal priority where that is not permitted.
 void set_realtime_priority(int priority);
+/// Best effort: pins this process (and its children) to `cpu` (< 0: no change). In lock step
+/// the two processes never run at once, so sharing one CPU keeps the hand-over cache-warm and
+/// on the same run queue (measured in docs/lcm.md).
+void pin_to_cpu(int cpu);
 
 /// Runs the simulation side and returns the JSON summary (com_height_*, final_speed,
 /// max_foot_slip, control_cycle_us, deadline_misses, late_commands, real_time_factor,

@@ -12,17 +12,19 @@ if ! unshare --net true 2>/dev/null; then
   exit 77
 fi
 url='udpm://239.255.76.67:7667?ttl=0'
+cpu=$(( $(nproc) - 1 ))
 # Both runs inside one namespace: 2 s standing, then 2 s with a 50 N push on the pelvis at 1 s;
-# SCHED_FIFO (both processes) so that builds running on the same cores do not preempt the loop.
+# SCHED_FIFO on one CPU (both processes, which in lock step never run at once) so that builds
+# running on the same cores do not preempt the loop.
 out=$(unshare --net bash -c '
   set -euo pipefail
   ip link set lo up
   ip link set lo multicast on
   ip route add 224.0.0.0/4 dev lo
-  "$1" balance --lcm "$2" --duration 2 --headless --json --urdf "$3" --rt-priority 20
+  "$1" balance --lcm "$2" --duration 2 --headless --json --urdf "$3" --rt-priority 20 --cpu "$4"
   echo "---"
-  "$1" balance --lcm "$2" --duration 2 --headless --json --urdf "$3" --rt-priority 20 --push 50
-' bash "$robodyn" "$url" "$models/atlas/atlas.urdf") || fail "balance over LCM failed: $out"
+  "$1" balance --lcm "$2" --duration 2 --headless --json --urdf "$3" --rt-priority 20 --cpu "$4" --push 50
+' bash "$robodyn" "$url" "$models/atlas/atlas.urdf" "$cpu") || fail "balance over LCM failed: $out"
 check() {  # check JSON LABEL
   node -e "
 const d = JSON.parse(process.argv[1]);

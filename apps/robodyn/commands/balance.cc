@@ -71,8 +71,10 @@ void setup(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--headless", o.headless, "No viewer");
   cmd->add_flag("--view", o.view, "Serve the browser viewer (the default unless --headless)");
+  cmd->add_option("--cpu", o.run.cpu, "Pin to this CPU (with --lcm the controller process too; -1: no pinning)");
   cmd->add_option("--rt-priority", o.run.rt_priority, "Run at SCHED_FIFO real-time priority N (1-99; 0: normal), with --lcm the controller process too")
       ->check(CLI::Range(0, 99));
+  cmd->add_option("--cycle-log", o.run.cycle_log, "Write every control-cycle time [µs] to this file, one a line");
   cmd->add_option("--port", o.run.port, "Viewer port (default: first free from 7000; 0: any free port)");
   cmd->add_option("--linger", o.run.linger, "With the viewer: keep serving the run this many seconds afterwards (−1: until Ctrl-C)");
   cmd->add_flag("--json", o.json, "Print the summary as one JSON document");

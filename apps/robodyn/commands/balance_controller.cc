@@ -19,11 +19,12 @@ volatile std::sig_atomic_t g_stop = 0;
 struct Options {
   std::string url, controller = cli::kDefaultBalanceController, urdf;
   double idle_timeout = 5.0, startup_timeout = 30.0;
-  int rt_priority = 0;
+  int rt_priority = 0, cpu = -1;
 };
 
 void run(const Options& o) {
   cli::set_realtime_priority(o.rt_priority);
+  cli::pin_to_cpu(o.cpu);
   cli::AtlasScene scene(o.urdf.empty() ? cli::default_atlas_urdf() : o.urdf);
   std::unique_ptr<Controller<double>> controller = cli::make_balance_controller(o.controller, scene.state, scene.contact);
   lcm::LcmTransport transport(o.url);
@@ -57,6 +58,7 @@ void setup(CLI::App& app) {
   cmd->add_option("--urdf", o.urdf, "Atlas URDF (default: models/atlas/atlas.urdf)")->check(CLI::ExistingFile);
   cmd->add_option("--idle-timeout", o.idle_timeout, "Exit when no state has arrived for this long [s]")->check(CLI::PositiveNumber);
   cmd->add_option("--startup-timeout", o.startup_timeout, "Wait this long for the first state [s]")->check(CLI::PositiveNumber);
+  cmd->add_option("--cpu", o.cpu, "Pin to this CPU (with --lcm the controller process too; -1: no pinning)");
   cmd->add_option("--rt-priority", o.rt_priority, "Run at SCHED_FIFO real-time priority N (1-99; 0: normal)")
       ->check(CLI::Range(0, 99));
   cmd->callback([] { run(o); });

@@ -28,8 +28,10 @@ void setup(CLI::App& app) {
   cmd->add_option("--realtime", o.realtime, "Pace to this multiple of real time (0: as fast as possible)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("!--view", headless, "Serve the browser viewer while simulating");
+  cmd->add_option("--cpu", o.cpu, "Pin to this CPU (with --lcm the controller process too; -1: no pinning)");
   cmd->add_option("--rt-priority", o.rt_priority, "Run at SCHED_FIFO real-time priority N (1-99; 0: normal), with --lcm the controller process too")
       ->check(CLI::Range(0, 99));
+  cmd->add_option("--cycle-log", o.cycle_log, "Write every control-cycle time [µs] to this file, one a line");
   cmd->add_option("--port", o.port, "Viewer port");
   cmd->callback([] {
     if (o.lcm_url.empty())
