@@ -106,6 +106,9 @@ ConstrainedDynamicsWorkspace<T>::ConstrainedDynamicsWorkspace(const Mechanism& m
   scale.setZero(nv);
   pivot.assign(nc, -1);
   chosen.assign(nc, 0);
+  candidates.assign(nc, -1);
+  for (int j = 0; j < nl; ++j)
+    for (int r = row_begin[j]; r < row_begin[j + 1]; ++r) row_loop.push_back(j);
 }
 
 template <typename T>
@@ -182,40 +185,56 @@ void constrained_forward_dynamics(MechanismState<T>& state, DynamicsResult<T>& r
       for (int i : dofs) z[i] *= w.scale[i];
     }
   }
-  // A = Z Zᵀ, lower triangle, summing only over coordinates two loops share.
+  // Diagonal of A = Z Zᵀ first: a row whose pivot starts below the threshold can never be
+  // chosen (pivots only shrink), so it is left out of A and of the factorization. These are
+  // the rows a mechanism satisfies identically (a planar linkage's out-of-plane rows: 126 of
+  // the Strandbeest's 210).
+  T d_max = T(0);
+  for (int r = 0; r < nc; ++r) {
+    T s = T(0);
+    for (int i : w.path_dofs[w.row_loop[r]]) s += w.Zt(i, r) * w.Zt(i, r);
+    w.d[r] = s;
+    if (s > d_max) d_max = s;
+  }
+  const T threshold = T(options.rank_tolerance) * d_max;
+  int n_candidates = 0;
+  for (int r = 0; r < nc; ++r) {
+    w.chosen[r] = w.d[r] > threshold ? 0 : 2;  // 2: never a candidate
+    if (!w.chosen[r]) w.candidates[n_candidates++] = r;
+  }
+  // A, lower triangle, among candidates only, summing over coordinates the two loops share.
   for (int b = 0; b < nl; ++b)
     for (int a = 0; a <= b; ++a) {
       const std::vector<int>& common = w.shared[pair_index(a, b)];
-      for (int rb = w.row_begin[b]; rb < w.row_begin[b + 1]; ++rb)
+      for (int rb = w.row_begin[b]; rb < w.row_begin[b + 1]; ++rb) {
+        if (w.chosen[rb]) continue;
         for (int ra = w.row_begin[a]; ra < w.row_begin[a + 1] && ra <= rb; ++ra) {
+          if (w.chosen[ra]) continue;
           T s = T(0);
           for (int i : common) s += w.Zt(i, ra) * w.Zt(i, rb);
           w.A(rb, ra) = s;
         }
+      }
     }
   // Cholesky with diagonal pivoting (Golub & Van Loan §4.2.8), stopped at the numerical rank.
-  T d_max = T(0);
-  for (int i = 0; i < nc; ++i) {
-    w.d[i] = w.A(i, i);
-    w.chosen[i] = 0;
-    if (w.d[i] > d_max) d_max = w.d[i];
-  }
   int rank = 0;
-  for (int j = 0; j < nc; ++j) {
-    int p = -1;
-    for (int i = 0; i < nc; ++i)
-      if (!w.chosen[i] && (p < 0 || w.d[i] > w.d[p])) p = i;
-    if (!(w.d[p] > T(options.rank_tolerance) * d_max)) break;
+  for (int j = 0; n_candidates > 0; ++j) {
+    int best = 0;
+    for (int c = 1; c < n_candidates; ++c)
+      if (w.d[w.candidates[c]] > w.d[w.candidates[best]]) best = c;
+    const int p = w.candidates[best];
+    if (!(w.d[p] > threshold)) break;
+    w.candidates[best] = w.candidates[--n_candidates];
     w.chosen[p] = 1;
     w.pivot[j] = p;
     const T ljj = sqrt(w.d[p]);
     w.L(p, j) = ljj;
     const T* Lp = w.L.row(p).data();
-    for (int i = 0; i < nc; ++i) {
-      if (w.chosen[i]) continue;
+    for (int c = 0; c < n_candidates; ++c) {
+      const int i = w.candidates[c];
       const T* Li = w.L.row(i).data();
       T s = i > p ? w.A(i, p) : w.A(p, i);
-      for (int c = 0; c < j; ++c) s -= Li[c] * Lp[c];
+      for (int k = 0; k < j; ++k) s -= Li[k] * Lp[k];
       w.L(i, j) = s / ljj;
       w.d[i] -= w.L(i, j) * w.L(i, j);
     }

@@ -12,7 +12,9 @@
 // coordinates on its two paths to the root), A = K M⁻¹ Kᵀ = Z Zᵀ over shared coordinates,
 // then a Cholesky factorization of A with diagonal pivoting that stops at its numerical
 // rank: it picks an independent set of constraints, so redundant ones (a planar four-bar: 5
-// rows, rank 2) get λ = 0 and the others are solved exactly. No heap allocation after the
+// rows, rank 2) get λ = 0 and the others are solved exactly. Rows whose diagonal entry of A
+// is already below the threshold (constraints the mechanism satisfies identically, such as
+// a planar linkage's out-of-plane rows) never enter A. No heap allocation after the
 // workspace is built.
 #pragma once
 
@@ -66,7 +68,9 @@ struct ConstrainedDynamicsWorkspace {
   VecX<T> rhs;     ///< nv: M⁻¹ Kᵀ λ
   VecX<T> scale;   ///< nv: D^{-1/2} of M's factor
   std::vector<int> pivot;                ///< chosen rows in pivot order
-  std::vector<char> chosen;
+  std::vector<char> chosen;              ///< per row: 0 candidate, 1 chosen, 2 dependent from the start
+  std::vector<int> candidates;           ///< rows still eligible as pivots
+  std::vector<int> row_loop;             ///< per row: its loop joint
 };
 
 /// K, k and e of the loop constraints at the state, into the workspace.
