@@ -8,6 +8,7 @@
 #include <cmath>
 #include <functional>
 
+#include "allocation_counter.h"
 #include "robodyn/common/error.h"
 #include "robodyn/lcm/lcm.h"
 #include "robodyn/model/urdf_mechanism.h"
@@ -72,6 +73,59 @@ TEST(Protocol, LockStepRoundTripGivesTheControllersTorque) {
   EXPECT_EQ(node.states_received(), 10);
   EXPECT_EQ(node.commands_sent(), 10);
   EXPECT_LT(link.cycle_summary().max_us, 1e5);
+}
+
+// liblcm's memq provider copies every message onto the heap; our side of a tick (conversions,
+// encode, decode, the control law, the watchdog's bookkeeping) must add nothing to that.
+TEST(Protocol, ATickAllocatesNothingBeyondLiblcmsOwnMessageCopies) {
+  Scene s;
+  PdHoldController pd = make_pd_hold(s.state, &s.contact);
+  LcmTransport transport("memq://");
+  // Baseline: what liblcm allocates to pass one message of each size through memq.
+  std::vector<uint8_t> state_bytes, command_bytes;
+  {
+    const BotCoreCodec codec(s.m);
+    bot_core::robot_state_t st;
+    bot_core::atlas_command_t cmd;
+    codec.init_state_message(st);
+    codec.init_command_message(cmd);
+    state_bytes.resize(st.getEncodedSize());
+    command_bytes.resize(cmd.getEncodedSize());
+  }
+  LcmTransport baseline_transport("memq://");
+  int delivered = 0;
+  baseline_transport.subscribe("BASELINE", [&](const void*, int) { ++delivered; });
+  auto pass = [&](const std::vector<uint8_t>& bytes) {
+    baseline_transport.publish("BASELINE", bytes.data(), static_cast<int>(bytes.size()));
+    baseline_transport.handle(100);
+  };
+  pass(state_bytes);
+  pass(command_bytes);
+  std::size_t baseline;
+  {
+    testing::AllocationCounter counter;
+    pass(state_bytes);
+    pass(command_bytes);
+    baseline = counter.count();
+  }
+  ASSERT_EQ(delivered, 4);
+
+  MechanismState<double> node_state(s.m);
+  ControllerNode node(transport, node_state,
+                      [&](double t, MechanismState<double>& st, VecX<double>& tau) { pd.compute(t, st, tau); });
+  SimulatorLinkOptions o = fast_options();
+  o.expected_ticks = 100;
+  SimulatorLink link(transport, s.m, o);
+  VecX<double> tau(s.m.nv());
+  for (int k = 0; k < 3; ++k) ASSERT_TRUE(link.tick(k / 300.0, s.state, tau));
+  std::size_t per_tick = 0;
+  for (int k = 3; k < 13; ++k) {
+    testing::AllocationCounter counter;
+    ASSERT_TRUE(link.tick(k / 300.0, s.state, tau));
+    per_tick = std::max(per_tick, counter.count());
+  }
+  EXPECT_LE(per_tick, baseline) << "liblcm alone: " << baseline;
+  RecordProperty("liblcm_memq_allocations_per_round_trip", static_cast<int>(baseline));
 }
 
 // A controller that answers each state with a command chosen by the test.
