@@ -2,6 +2,8 @@
 // (forward_dynamics_derivatives.h).
 #include "robodyn/dynamics/forward_dynamics_derivatives.h"
 
+#include <algorithm>
+
 #include "robodyn/dynamics/inverse_dynamics_derivatives_impl.h"
 #include "robodyn/dynamics/tree_cholesky.h"
 
@@ -16,7 +18,7 @@ namespace {
 // per coordinate, W.rows() a multiple of 4), with the LᵀDL factor of tree_cholesky.h: each
 // step of the tree-sparse solve becomes one long axpy over all right-hand sides at once.
 template <typename T>
-void tree_ltdl_solve_rows(const MatX<T>& H, const int* ancestors, const int* offsets, MatX<T>& W) {
+void tree_ltdl_solve_rows(const MatX<T>& H, const int* ancestors, const int* offsets, const int*, MatX<T>& W) {
   const int n = static_cast<int>(H.rows());
   for (int i = n - 1; i >= 0; --i) {  // Lᵀ Z = B
     const auto wi = W.col(i);
@@ -37,8 +39,9 @@ void tree_ltdl_solve_rows(const MatX<T>& H, const int* ancestors, const int* off
 // build targets SSE2 only. Blocks of 16 rows of W stay in registers: the Lᵀ step scatters
 // one block of W_i into its ancestors, the L step gathers the ancestors into W_i.
 __attribute__((target("avx2,fma"))) void tree_ltdl_solve_rows_avx2(const MatX<double>& H, const int* ancestors,
-                                                                   const int* offsets, MatX<double>& W) {
-  const int n = static_cast<int>(H.rows()), ld = static_cast<int>(W.rows());
+                                                                   const int* offsets, const int* subtree_end,
+                                                                   MatX<double>& W) {
+  const int n = static_cast<int>(H.rows()), ld = static_cast<int>(W.rows()), nb = ld / 3;
   const double* h = H.data();
   double* w = W.data();
   const auto col = [&](int i) { return w + static_cast<std::ptrdiff_t>(i) * ld; };
@@ -47,24 +50,29 @@ __attribute__((target("avx2,fma"))) void tree_ltdl_solve_rows_avx2(const MatX<do
     const double* wi = col(i);
     const int* p0 = ancestors + offsets[i] + 1;
     const int* p1 = ancestors + offsets[i + 1];
-    int r = 0;
-    for (; r + 16 <= ld; r += 16) {
-      const __m256d x0 = _mm256_loadu_pd(wi + r), x1 = _mm256_loadu_pd(wi + r + 4);
-      const __m256d x2 = _mm256_loadu_pd(wi + r + 8), x3 = _mm256_loadu_pd(wi + r + 12);
-      for (const int* p = p0; p < p1; ++p) {
-        const __m256d l = _mm256_set1_pd(hi[*p]);
-        double* wp = col(*p) + r;
-        _mm256_storeu_pd(wp, _mm256_fnmadd_pd(l, x0, _mm256_loadu_pd(wp)));
-        _mm256_storeu_pd(wp + 4, _mm256_fnmadd_pd(l, x1, _mm256_loadu_pd(wp + 4)));
-        _mm256_storeu_pd(wp + 8, _mm256_fnmadd_pd(l, x2, _mm256_loadu_pd(wp + 8)));
-        _mm256_storeu_pd(wp + 12, _mm256_fnmadd_pd(l, x3, _mm256_loadu_pd(wp + 12)));
+    // Before this step W_i is zero past coordinate subtree_end[i] − 1 in each block (it only
+    // holds i's ancestors and subtree), so each block is scattered only that far.
+    const int len = (subtree_end[i] + 3) / 4 * 4;
+    for (int block = 0; block < ld; block += nb) {
+      int r = block;
+      for (; r + 16 <= block + len; r += 16) {
+        const __m256d x0 = _mm256_loadu_pd(wi + r), x1 = _mm256_loadu_pd(wi + r + 4);
+        const __m256d x2 = _mm256_loadu_pd(wi + r + 8), x3 = _mm256_loadu_pd(wi + r + 12);
+        for (const int* p = p0; p < p1; ++p) {
+          const __m256d l = _mm256_set1_pd(hi[*p]);
+          double* wp = col(*p) + r;
+          _mm256_storeu_pd(wp, _mm256_fnmadd_pd(l, x0, _mm256_loadu_pd(wp)));
+          _mm256_storeu_pd(wp + 4, _mm256_fnmadd_pd(l, x1, _mm256_loadu_pd(wp + 4)));
+          _mm256_storeu_pd(wp + 8, _mm256_fnmadd_pd(l, x2, _mm256_loadu_pd(wp + 8)));
+          _mm256_storeu_pd(wp + 12, _mm256_fnmadd_pd(l, x3, _mm256_loadu_pd(wp + 12)));
+        }
       }
-    }
-    for (; r < ld; r += 4) {
-      const __m256d x = _mm256_loadu_pd(wi + r);
-      for (const int* p = p0; p < p1; ++p) {
-        double* wp = col(*p) + r;
-        _mm256_storeu_pd(wp, _mm256_fnmadd_pd(_mm256_set1_pd(hi[*p]), x, _mm256_loadu_pd(wp)));
+      for (; r < block + len; r += 4) {
+        const __m256d x = _mm256_loadu_pd(wi + r);
+        for (const int* p = p0; p < p1; ++p) {
+          double* wp = col(*p) + r;
+          _mm256_storeu_pd(wp, _mm256_fnmadd_pd(_mm256_set1_pd(hi[*p]), x, _mm256_loadu_pd(wp)));
+        }
       }
     }
   }
@@ -103,12 +111,13 @@ __attribute__((target("avx2,fma"))) void tree_ltdl_solve_rows_avx2(const MatX<do
   }
 }
 
-void tree_ltdl_solve_rows(const MatX<double>& H, const int* ancestors, const int* offsets, MatX<double>& W) {
+void tree_ltdl_solve_rows(const MatX<double>& H, const int* ancestors, const int* offsets, const int* subtree_end,
+                          MatX<double>& W) {
   static const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
   if (avx2) {
-    tree_ltdl_solve_rows_avx2(H, ancestors, offsets, W);
+    tree_ltdl_solve_rows_avx2(H, ancestors, offsets, subtree_end, W);
   } else {
-    tree_ltdl_solve_rows<double>(H, ancestors, offsets, W);
+    tree_ltdl_solve_rows<double>(H, ancestors, offsets, subtree_end, W);
   }
 }
 #endif
@@ -123,7 +132,13 @@ ForwardDynamicsDerivatives<T>::ForwardDynamicsDerivatives(const Mechanism& mecha
   dvdot_dtau.setZero(nv, nv);
   vdot.setZero(nv);
   factor.setZero(nv, nv);
-  rhs_rows.setZero((3 * nv + 3) / 4 * 4, nv);  // rows padded to whole 4-vectors
+  rhs_rows.setZero(3 * ((nv + 3) / 4 * 4), nv);  // each block padded to whole 4-vectors
+  subtree_end.resize(nv);
+  for (int k = 0; k < nv; ++k) subtree_end[k] = k + 1;
+  const int* anc = mechanism.dof_ancestors().data();
+  const int* off = mechanism.dof_ancestor_offsets().data();
+  for (int k = 0; k < nv; ++k)
+    for (const int* p = anc + off[k]; p < anc + off[k + 1]; ++p) subtree_end[*p] = std::max(subtree_end[*p], k + 1);
 }
 
 template <typename T>
@@ -139,7 +154,8 @@ void forward_dynamics_derivatives(MechanismState<T>& state, const VecX<T>& tau, 
   // transposed as they go (entries off the tree pattern stay zero).
   MatX<T>& W = out.rhs_rows;
   W.setZero();
-  for (int i = 0; i < nv; ++i) W(2 * nv + i, i) = T(1);
+  const int nb = static_cast<int>(W.rows()) / 3;  // block stride
+  for (int i = 0; i < nv; ++i) W(2 * nb + i, i) = T(1);
   detail::rnea_derivatives_velocity_terms(state, id, &W);                             // M, ∂τ/∂v
   detail::rnea_derivatives_acceleration_terms<T>(state, nullptr, id, external, false);  // c
   out.factor = id.mass_matrix;
@@ -147,7 +163,7 @@ void forward_dynamics_derivatives(MechanismState<T>& state, const VecX<T>& tau, 
   out.vdot = tau - id.tau;
   tree_ltdl_solve(out.factor, ancestors, offsets, out.vdot.data());
   detail::rnea_derivatives_acceleration_terms(state, out.vdot.data(), id, external, true, &W);  // ∂τ/∂q
-  tree_ltdl_solve_rows(out.factor, ancestors, offsets, W);
+  tree_ltdl_solve_rows(out.factor, ancestors, offsets, out.subtree_end.data(), W);
   // Back to columns: dvdot_dq(i, j) = W(j, i); M⁻¹ is symmetric, so its block copies as is.
   const std::ptrdiff_t ld = W.rows();
   const T* w = W.data();
@@ -156,9 +172,9 @@ void forward_dynamics_derivatives(MechanismState<T>& state, const VecX<T>& tau, 
   for (int i = 0; i < nv; ++i)
     for (int j = 0; j < nv; ++j) {
       yq[static_cast<std::ptrdiff_t>(j) * nv + i] = w[i * ld + j];
-      yv[static_cast<std::ptrdiff_t>(j) * nv + i] = w[i * ld + nv + j];
+      yv[static_cast<std::ptrdiff_t>(j) * nv + i] = w[i * ld + nb + j];
     }
-  out.dvdot_dtau = W.middleRows(2 * nv, nv);
+  out.dvdot_dtau = W.middleRows(2 * nb, nv);
 }
 
 template struct ForwardDynamicsDerivatives<double>;

@@ -27,7 +27,8 @@ struct ForwardDynamicsDerivatives {
 
   // Workspace.
   MatX<T> factor;    ///< LᵀDL factor of M (tree_cholesky.h layout)
-  MatX<T> rhs_rows;  ///< 3nv × nv: column i = row i of the right-hand sides [−∂τ/∂q −∂τ/∂v 1]
+  MatX<T> rhs_rows;  ///< 3 blocks × nv: column i = row i of [−∂τ/∂q −∂τ/∂v 1], blocks padded to 4
+  std::vector<int> subtree_end;  ///< per coordinate: 1 + its last descendant
 };
 
 /// v̇ and its derivatives at (state.q, state.v, tau) into `out`, with optional external

@@ -98,7 +98,8 @@ template <typename T>
 
 // Part 1, independent of v̇: composites Ic, İc, Hc, the columns ψ, β, P, Q, K, and from them
 // M and ∂τ/∂v. With `W` (the forward-dynamics derivatives' right-hand sides), also
-// W(nv + c, r) = −∂τ_r/∂v_c, so that no transposed copy is needed there.
+// W(nb + c, r) = −∂τ_r/∂v_c (nb = W.rows() / 3, the padded block), so that no transposed
+// copy is needed there.
 template <typename T>
 void rnea_derivatives_velocity_terms(MechanismState<T>& state, InverseDynamicsDerivatives<T>& d,
                                      MatX<T>* W = nullptr) {
@@ -113,7 +114,7 @@ void rnea_derivatives_velocity_terms(MechanismState<T>& state, InverseDynamicsDe
   const SpatialInertia<T>* I = state.world_inertias().data();
   const Motion<T>* V = state.world_twists().data();
   const Mat6X<T>& S = state.S_W();
-  const int nv = m.nv();
+  const int vb = W != nullptr ? static_cast<int>(W->rows()) / 3 : 0;  // W's v block
   for (int b = 1; b < nb; ++b) {
     const Vec6<T> Vb = V[b].vector(), Vp = V[parent[b]].vector(), Vsum = Vb + Vp;
     d.Ic[b] = I[b];
@@ -148,11 +149,11 @@ void rnea_derivatives_velocity_terms(MechanismState<T>& state, InverseDynamicsDe
         d.mass_matrix(k, a) = Mak;
         const T x = Pk.dot(d.beta.col(a)) + Qk.dot(Sa);
         d.dtau_dv(k, a) = x;
-        if (W != nullptr) (*W)(nv + a, k) = -x;
+        if (W != nullptr) (*W)(vb + a, k) = -x;
         if (a == k) continue;
         const T y = dof_body[a] == b ? T(d.P.col(a).dot(d.beta.col(k)) + d.Q.col(a).dot(S.col(k))) : T(Sa.dot(Kk));
         d.dtau_dv(a, k) = y;
-        if (W != nullptr) (*W)(nv + k, a) = -y;
+        if (W != nullptr) (*W)(vb + k, a) = -y;
       }
     }
     const int pb = parent[b];
