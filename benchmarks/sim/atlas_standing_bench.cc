@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -32,12 +33,18 @@ struct Scene {
   SoftContact contact{m, contact_points_from_collisions(m), {HalfSpace::ground()}, atlas_contact_model()};
 };
 
+double cpu_seconds() {  // this thread's CPU time
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
 Scene& scene() {
   static Scene s;
   return s;
 }
 
-void BM_AtlasStanding(benchmark::State& bench, IntegratorKind kind, double dt) {
+void BM_AtlasStanding(benchmark::State& bench, IntegratorKind kind, double dt, int jacobian_reuse = 0) {
   Scene& sc = scene();
   const char* env = std::getenv("ROBODYN_SIM_BENCH_SECONDS");
   const double duration = env ? std::atof(env) : 2.0;
@@ -50,9 +57,10 @@ void BM_AtlasStanding(benchmark::State& bench, IntegratorKind kind, double dt) {
   options.integrator_options.dt = dt;
   options.integrator_options.abs_tol = options.integrator_options.rel_tol = 1e-4;
   options.contact = &sc.contact;
+  options.integrator_options.jacobian_reuse = jacobian_reuse;
   // Fixed steps: samples at a multiple of the step, so every step is a full dt.
   options.sample_interval = kind == IntegratorKind::dormand_prince ? 0.01 : 10 * dt;
-  double wall = 0, simulated = 0, com_dev = 0, slip = 0, com_min = INFINITY, com_max = -INFINITY;
+  double wall = 0, cpu = 0, simulated = 0, com_dev = 0, slip = 0, com_min = INFINITY, com_max = -INFINITY;
   long steps = 0;
   bool ok = true;
   for (auto _ : bench) {
@@ -63,7 +71,9 @@ void BM_AtlasStanding(benchmark::State& bench, IntegratorKind kind, double dt) {
       monitor.update(s);
       return true;
     };
+    const double cpu0 = cpu_seconds();
     const auto result = simulate<double>(state, duration, &pd, options);
+    cpu += cpu_seconds() - cpu0;
     wall += result.wall_time;
     simulated += result.final_time;
     steps += result.steps;
@@ -77,6 +87,7 @@ void BM_AtlasStanding(benchmark::State& bench, IntegratorKind kind, double dt) {
   bench.counters["com_min_m"] = com_min;
   bench.counters["com_max_m"] = com_max;
   bench.counters["real_time_factor"] = simulated / wall;
+  bench.counters["cpu_real_time_factor"] = simulated / cpu;
   bench.counters["com_deviation_mm"] = 1e3 * com_dev;
   bench.counters["foot_slip_mm"] = 1e3 * slip;
   bench.counters["steps_per_s"] = steps / simulated;
@@ -90,6 +101,15 @@ BENCHMARK_CAPTURE(BM_AtlasStanding, rk4_4ms, IntegratorKind::rk4, 4e-3)->Unit(be
 BENCHMARK_CAPTURE(BM_AtlasStanding, mk4_3ms, IntegratorKind::munthe_kaas4, 3e-3)->Unit(benchmark::kMillisecond)->Iterations(1);
 // Adaptive: tolerances 1e-4 (abs and rel), first trial step 1 ms, samples every 10 ms.
 BENCHMARK_CAPTURE(BM_AtlasStanding, dopri5_tol1e-4, IntegratorKind::dormand_prince, 1e-3)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// Stiff: ROS2 with the PD hold's ∂τ/∂x in its Jacobian; a fresh Jacobian every step (as
+// before), or one kept for N steps (ROS2 is a W-method, so reuse keeps it second order).
+BENCHMARK_CAPTURE(BM_AtlasStanding, ros2_1ms_jac1, IntegratorKind::rosenbrock2, 1e-3, 1)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_AtlasStanding, ros2_4ms_jac100, IntegratorKind::rosenbrock2, 4e-3, 100)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_AtlasStanding, ros2_8ms_jac100, IntegratorKind::rosenbrock2, 8e-3, 100)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_AtlasStanding, ros2_16ms_jac60, IntegratorKind::rosenbrock2, 16e-3, 60)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_AtlasStanding, ros2_25ms_jac40, IntegratorKind::rosenbrock2, 25e-3, 40)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_AtlasStanding, ros2_50ms_jac20, IntegratorKind::rosenbrock2, 50e-3, 20)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 #ifdef ROBODYN_HAVE_MUJOCO_PEER
 bench::MujocoStanding& mujoco_scene() {
@@ -113,11 +133,12 @@ void BM_MujocoStanding(benchmark::State& bench, bench::MujocoIntegrator kind, do
   // robodyn's controller, gains and feed-forward, evaluated on MuJoCo's state.
   PdHoldController pd = make_pd_hold(nominal, &sc.contact);
   bench::MujocoStanding& mj = mujoco_scene();
-  double wall = 0, simulated = 0, com_min = INFINITY, com_max = -INFINITY, com_dev = 0;
+  double wall = 0, cpu = 0, simulated = 0, com_min = INFINITY, com_max = -INFINITY, com_dev = 0;
   bool ok = true;
   for (auto _ : bench) {
     const bench::MujocoRun r = mj.run(kind, dt, duration, pd);
     wall += r.wall;
+    cpu += r.cpu;
     simulated += r.simulated;
     com_min = std::min(com_min, r.com_min);
     com_max = std::max(com_max, r.com_max);
@@ -125,6 +146,7 @@ void BM_MujocoStanding(benchmark::State& bench, bench::MujocoIntegrator kind, do
     ok &= r.finite;
   }
   bench.counters["real_time_factor"] = simulated / wall;
+  bench.counters["cpu_real_time_factor"] = simulated / cpu;
   bench.counters["com_min_m"] = com_min;
   bench.counters["com_max_m"] = com_max;
   bench.counters["com_deviation_mm"] = 1e3 * com_dev;
@@ -150,8 +172,10 @@ class TableReporter : public benchmark::BenchmarkReporter {
       std::string name = run.run_name.function_name;
       if (!run.run_name.args.empty()) name += "/" + run.run_name.args;
       Entry& e = rows_[name];
-      if (aggregate) e.median = it->second.value, e.have_median = true;
-      else e.single = it->second.value;
+      const double cpu = run.counters.at("cpu_real_time_factor").value;
+      if (aggregate) e.median = it->second.value, e.cpu_median = cpu, e.have_median = true;
+      else e.single = it->second.value, e.cpu_single = cpu;
+      e.completed = run.counters.at("completed").value > 0.5;
       const auto com = run.counters.find("com_min_m");
       if (com != run.counters.end()) e.com_min = com->second.value, e.com_max = run.counters.at("com_max_m").value;
     }
@@ -162,15 +186,18 @@ class TableReporter : public benchmark::BenchmarkReporter {
   void print(std::ostream& out) const {
     double mj_euler = 0;
     for (const auto& [name, e] : rows_)
-      if (name.find("Mujoco") != std::string::npos && name.find("euler_2ms") != std::string::npos) mj_euler = e.value();
-    out << "\nAtlas standing on 12 foot points, median real-time factor (simulated / wall seconds)\n";
-    char line[200];
-    std::snprintf(line, sizeof line, "%-36s %10s %22s\n", "run", "real-time", "÷ MuJoCo Euler 2 ms");
+      if (name.find("Mujoco") != std::string::npos && name.find("euler_2ms") != std::string::npos) mj_euler = e.cpu();
+    out << "\nAtlas standing on 12 foot points, median real-time factor: simulated s per wall s, and per CPU s\n"
+           "of the simulating thread (what the ratio uses: the wall clock counts other processes too)\n";
+    char line[240];
+    std::snprintf(line, sizeof line, "%-34s %9s %9s %13s\n", "run", "wall", "CPU", "CPU ÷ MuJoCo Euler 2 ms");
     out << line;
     for (const auto& [name, e] : rows_) {
-      std::snprintf(line, sizeof line, "%-36s %9.1fx %21s", name.c_str(), e.value(),
-                    mj_euler > 0 ? std::to_string(e.value() / mj_euler).substr(0, 5).c_str() : "-");
+      char ratio[32] = "-";
+      if (mj_euler > 0) std::snprintf(ratio, sizeof ratio, "%.2f", e.cpu() / mj_euler);
+      std::snprintf(line, sizeof line, "%-34s %8.1fx %8.1fx %13s", name.c_str(), e.value(), e.cpu(), ratio);
       out << line;
+      if (!e.completed) out << "   did not complete";
       if (e.com_min != 0) {
         std::snprintf(line, sizeof line, "   CoM height %.3f-%.3f m", e.com_min, e.com_max);
         out << line;
@@ -181,9 +208,10 @@ class TableReporter : public benchmark::BenchmarkReporter {
 
  private:
   struct Entry {
-    double single = 0, median = 0, com_min = 0, com_max = 0;
-    bool have_median = false;
+    double single = 0, median = 0, cpu_single = 0, cpu_median = 0, com_min = 0, com_max = 0;
+    bool have_median = false, completed = true;
     double value() const { return have_median ? median : single; }
+    double cpu() const { return have_median ? cpu_median : cpu_single; }
   };
   std::unique_ptr<benchmark::BenchmarkReporter> display_;
   std::map<std::string, Entry> rows_;

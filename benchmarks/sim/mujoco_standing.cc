@@ -5,6 +5,7 @@
 #include <tinyxml2.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -18,6 +19,12 @@ namespace robodyn::bench {
 
 using peers::MujocoPeer;
 using peers::PeerJoint;
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
 
 const char* mujoco_integrator_name(MujocoIntegrator kind) {
   switch (kind) {
@@ -206,6 +213,7 @@ MujocoRun MujocoStanding::run(MujocoIntegrator kind, double dt, double duration,
   out.com_min = out.com_max = com0.z();
   const long n = std::lround(duration / dt);
   const auto wall0 = std::chrono::steady_clock::now();
+  const double cpu0 = thread_cpu_seconds();
   for (long i = 0; i < n; ++i) {
     mj_step(m, d);
     // subtree_com of the world body: the whole robot's CoM (from the step's position stage).
@@ -216,6 +224,7 @@ MujocoRun MujocoStanding::run(MujocoIntegrator kind, double dt, double duration,
     ++out.steps;
   }
   out.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  out.cpu = thread_cpu_seconds() - cpu0;
   out.simulated = d->time;
   out.finite = d->warning[mjWARN_BADQACC].number == 0 && d->warning[mjWARN_BADQPOS].number == 0 &&
                d->warning[mjWARN_BADQVEL].number == 0;

@@ -16,12 +16,16 @@
 
 namespace robodyn::bench {
 
+/// This thread's CPU time [s] (on a shared machine the wall clock also counts other processes).
+double thread_cpu_seconds();
+
 enum class MujocoIntegrator { euler, implicit, rk4 };
 const char* mujoco_integrator_name(MujocoIntegrator kind);
 
 struct MujocoRun {
   double simulated = 0;      ///< [s]
   double wall = 0;           ///< [s], mj_step calls only
+  double cpu = 0;            ///< this thread's CPU time over the same calls [s]
   long steps = 0;
   double com_min = 0, com_max = 0;  ///< CoM height range over the run [m]
   double com_deviation = 0;  ///< largest distance of the CoM from its start [m]

@@ -29,6 +29,8 @@ struct IntegratorOptions {
   double rel_tol = 1e-6;     ///< adaptive: relative tolerance per component
   double min_step = 1e-10;   ///< adaptive: below this the step fails [s]
   double max_step = 0.05;    ///< adaptive: upper bound [s]
+  int jacobian_reuse = 0;    ///< ros2: steps per Jacobian (0: the method's default, 10)
+  bool controller_jacobian = true;  ///< ros2: a continuous controller's ∂τ/∂(q, v) in J
 };
 
 template <typename T>

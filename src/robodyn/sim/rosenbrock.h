@@ -4,8 +4,14 @@
 // showcase):
 //   (I − γ h J) k₁ = f(t, x),  (I − γ h J) k₂ = f(t + h, x + h k₁) − 2 k₁,
 //   x₁ = x + h (3/2 k₁ + 1/2 k₂),  γ = 1 + 1/√2.
-// The controller's τ is held over the step and treated as an input in J (exact for a
-// PeriodicController's zero-order hold). Fixed step; double only.
+// The controller's τ is held over the step (exact for a PeriodicController's zero-order hold).
+// A continuous controller (period() == 0) is treated as a function of (q, v): its ∂τ/∂(q, v)
+// is taken by forward differences of compute() and enters J through the Dual sweep, so stiff
+// PD gains are implicit too. Fixed step; double only.
+// ROS2 is a W-method: it stays second order for any matrix in place of J (the J-dependent
+// terms cancel in the order conditions), so J and the LU of I − γhJ are kept for
+// `jacobian_reuse` steps and refreshed sooner only when the number of active contacts changes
+// (a contact appearing or leaving changes the stiff modes); the LU is also redone when h changes.
 // Reference: Verwer, Spee, Blom & Hundsdorfer, "A second-order Rosenbrock method applied to
 // photochemical dispersion problems", SIAM J. Sci. Comput. 20 (1999), eq. 2.3; Hairer &
 // Wanner, "Solving ODEs II" (1996), §IV.7.
@@ -27,10 +33,26 @@ class Rosenbrock2Integrator : public Integrator<double> {
   double dt() const { return dt_; }
   /// J = ∂f/∂x at (t, x) with τ held at `tau` (nx × nx), for tests.
   void jacobian(double t, const VecX<double>& x, const VecX<double>& tau, MatX<double>& J);
+  /// Steps a Jacobian is used for (≥ 1; 1 = a fresh J every step; default 10).
+  void set_jacobian_reuse(int steps);
+  int jacobian_reuse() const { return reuse_; }
+  /// Whether a continuous controller's ∂τ/∂(q, v) enters J (default true).
+  void set_controller_jacobian(bool on) { controller_jacobian_ = on; }
+  long jacobian_evaluations() const { return jacobians_; }
+  /// The J the last step used (controller part included), nx × nx.
+  const MatX<double>& last_jacobian() const { return J_; }
 
  private:
   class HeldTorque;
+  void controller_derivative(double t, const VecX<double>& x);
   double dt_;
+  int reuse_ = 10, age_ = 0, contacts_at_jacobian_ = -1;
+  bool have_jacobian_ = false, controller_jacobian_ = true;
+  double h_factored_ = 0.0;
+  long jacobians_ = 0;
+  MechanismState<double> fd_state_;
+  VecX<double> tau0_, tau_fd_;
+  MatX<double> dtau_;  // nv × (nq + nv): the controller's ∂τ/∂(q, v), zero when held
   std::unique_ptr<HeldTorque> held_;
   std::unique_ptr<MechanismOde<Dual>> dual_ode_;
   VecX<double> f0_, f1_, k1_, k2_, y_, tau_;

@@ -6,8 +6,10 @@
 #include <cmath>
 #include <sstream>
 #include <thread>
+#include <type_traits>
 
 #include "robodyn/common/error.h"
+#include "robodyn/sim/rosenbrock.h"
 
 namespace robodyn {
 
@@ -72,6 +74,12 @@ SimulationResult<T> simulate(MechanismState<T>& state, double final_time, Contro
   MechanismOde<T> ode(m, options.contact, controller);
   if (state.s().size() != ode.ns()) state.resize_s(ode.ns());
   auto integrator = make_integrator(options.integrator, ode, options.integrator_options);
+  if constexpr (std::is_same_v<T, double>) {
+    if (auto* ros = dynamic_cast<Rosenbrock2Integrator*>(integrator.get())) {
+      if (options.integrator_options.jacobian_reuse > 0) ros->set_jacobian_reuse(options.integrator_options.jacobian_reuse);
+      ros->set_controller_jacobian(options.integrator_options.controller_jacobian);
+    }
+  }
   const int nq = ode.nq(), nv = ode.nv(), ns = ode.ns();
   VecX<T> x(ode.nx()), x_prev(ode.nx());
   x.head(nq) = state.q();
