@@ -217,6 +217,10 @@ nlohmann::json run_balance(const BalanceRunOptions& o) {
     digital = periodic.get();
   } else {
     if (o.spawn_controller) make_balance_controller(o.controller, state, scene.contact);  // a bad name fails here
+    if (o.lcm_url.rfind("memq://", 0) == 0)
+      throw Error("--lcm " + o.lcm_url + ": memq:// stays inside one process, so the controller process cannot "
+                  "reach it; use udpm://239.255.76.67:7667?ttl=0 inside a private network namespace (docs/lcm.md), "
+                  "or leave out --lcm to run the controller in-process");
     transport = std::make_unique<lcm::LcmTransport>(o.lcm_url);
     lcm::SimulatorLinkOptions lo;
     lo.period = period;

@@ -38,6 +38,7 @@ expect_error() {  # expect_error PATTERN command...
 }
 expect_error "expected one of: pd-hold" "$robodyn" balance --headless --duration 0.1 --urdf "$urdf" --controller nope
 expect_error "explicit URL is required" "$robodyn" balance --headless --duration 0.1 --urdf "$urdf" --lcm ""
+expect_error "memq:// stays inside one process" "$robodyn" balance --headless --duration 0.1 --urdf "$urdf" --lcm memq://
 expect_error "explicit URL is required" "$robodyn" sim-server --duration 0.1 --urdf "$urdf" --lcm ""
 expect_error "explicit URL is required" "$robodyn" balance-controller --urdf "$urdf" --lcm ""
 echo "balance CLI OK"

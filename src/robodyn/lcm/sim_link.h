@@ -25,7 +25,7 @@ struct SimulatorLinkOptions {
   double period = 1.0 / 300.0;       ///< controller tick [s] (the deadline, and Δt of k_q_i)
   double timeout_ms = 50.0;          ///< wait per tick for the matching command
   double startup_timeout_s = 10.0;   ///< first tick: re-publish every 50 ms until answered
-  int max_missed_in_a_row = 300;     ///< then tick() fails (the controller is gone)
+  int max_missed_in_a_row = 60;      ///< then tick() fails: the controller is gone (0.2 s at 300 Hz)
   long expected_ticks = 0;           ///< reserves the cycle-time samples
   int max_logged_events = 5;         ///< watchdog lines on stderr before going quiet
 };
