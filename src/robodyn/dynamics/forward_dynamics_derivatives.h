@@ -3,8 +3,8 @@
 // with ∂τ/∂(q, v) the RNEA derivatives (inverse_dynamics_derivatives.h) evaluated at
 // v̇ = FD(q, v, τ) (differentiate ID(q, v, FD(q, v, τ)) = τ). One call: the v̇-free part of
 // the RNEA derivatives (which yields M), the bias, the tree-sparse LᵀDL factor of M
-// (Featherstone 2005) for v̇, the v̇-dependent part, then one tree-sparse solve with the
-// factor for the 3 nv right-hand sides [−∂τ/∂q −∂τ/∂v 1] at once.
+// (Featherstone 2005) for v̇, the v̇-dependent part, then tree-sparse solves with the factor
+// for the right-hand sides −∂τ/∂q, −∂τ/∂v and 1, row by row, in the outputs' storage.
 // Reference: Carpentier & Mansard, "Analytical derivatives of rigid body dynamics
 // algorithms", RSS 2018, §IV. The same q-tangent convention as inverse_dynamics_derivatives.h.
 #pragma once
@@ -13,21 +13,24 @@
 
 namespace robodyn {
 
+/// Row-major storage of the results: the tree-sparse solve works on whole rows.
+template <typename T>
+using RowMatX = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
 /// Results and workspace of forward_dynamics_derivatives, allocated once per Mechanism.
 template <typename T>
 struct ForwardDynamicsDerivatives {
   explicit ForwardDynamicsDerivatives(const Mechanism& mechanism);
 
-  MatX<T> dvdot_dq;    ///< ∂v̇/∂q (nv × nv, q-tangent convention)
-  MatX<T> dvdot_dv;    ///< ∂v̇/∂v (nv × nv)
-  MatX<T> dvdot_dtau;  ///< ∂v̇/∂τ = M⁻¹ (nv × nv, symmetric, both triangles)
-  VecX<T> vdot;        ///< v̇ = FD(q, v, τ)
-  /// ∂τ/∂q, ∂τ/∂v at v̇ (id.tau = τ), M; also the RNEA workspace.
-  InverseDynamicsDerivatives<T> id;
+  RowMatX<T> dvdot_dq;    ///< ∂v̇/∂q (nv × nv, q-tangent convention)
+  RowMatX<T> dvdot_dv;    ///< ∂v̇/∂v (nv × nv)
+  RowMatX<T> dvdot_dtau;  ///< ∂v̇/∂τ = M⁻¹ (nv × nv, symmetric, both triangles)
+  VecX<T> vdot;           ///< v̇ = FD(q, v, τ)
 
-  // Workspace.
-  MatX<T> factor;    ///< LᵀDL factor of M (tree_cholesky.h layout)
-  MatX<T> rhs_rows;  ///< 3 blocks × nv: column i = row i of [−∂τ/∂q −∂τ/∂v 1], blocks padded to 4
+  // Workspace. id holds the RNEA workspace and id.tau = τ; id.dtau_dq, id.dtau_dv and
+  // id.mass_matrix are not filled (call inverse_dynamics_derivatives for those).
+  InverseDynamicsDerivatives<T> id;
+  MatX<T> factor;                ///< LᵀDL factor of M (tree_cholesky.h layout)
   std::vector<int> subtree_end;  ///< per coordinate: 1 + its last descendant
 };
 

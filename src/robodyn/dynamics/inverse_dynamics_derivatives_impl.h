@@ -97,12 +97,11 @@ template <typename T>
 }
 
 // Part 1, independent of v̇: composites Ic, İc, Hc, the columns ψ, β, P, Q, K, and from them
-// M and ∂τ/∂v. With `W` (the forward-dynamics derivatives' right-hand sides), also
-// W(nb + c, r) = −∂τ_r/∂v_c (nb = W.rows() / 3, the padded block), so that no transposed
-// copy is needed there.
-template <typename T>
-void rnea_derivatives_velocity_terms(MechanismState<T>& state, InverseDynamicsDerivatives<T>& d,
-                                     MatX<T>* W = nullptr) {
+// M (into `M`) and ∂τ/∂v (into d.dtau_dv, or with `B` as B(r, c) = −∂τ_r/∂v_c: the
+// forward-dynamics derivatives' right-hand side).
+template <typename T, typename RowMat>
+void rnea_derivatives_velocity_terms(MechanismState<T>& state, InverseDynamicsDerivatives<T>& d, MatX<T>& M,
+                                     RowMat* B) {
   const Mechanism& m = state.mechanism();
   const int nb = m.num_bodies();
   const int* parent = m.parent_bodies().data();
@@ -114,7 +113,6 @@ void rnea_derivatives_velocity_terms(MechanismState<T>& state, InverseDynamicsDe
   const SpatialInertia<T>* I = state.world_inertias().data();
   const Motion<T>* V = state.world_twists().data();
   const Mat6X<T>& S = state.S_W();
-  const int vb = W != nullptr ? static_cast<int>(W->rows()) / 3 : 0;  // W's v block
   for (int b = 1; b < nb; ++b) {
     const Vec6<T> Vb = V[b].vector(), Vp = V[parent[b]].vector(), Vsum = Vb + Vp;
     d.Ic[b] = I[b];
@@ -145,15 +143,13 @@ void rnea_derivatives_velocity_terms(MechanismState<T>& state, InverseDynamicsDe
         const int a = *p;
         const Vec6<T> Sa = S.col(a);
         const T Mak = Sa.dot(Pk);
-        d.mass_matrix(a, k) = Mak;
-        d.mass_matrix(k, a) = Mak;
+        M(a, k) = Mak;
+        M(k, a) = Mak;
         const T x = Pk.dot(d.beta.col(a)) + Qk.dot(Sa);
-        d.dtau_dv(k, a) = x;
-        if (W != nullptr) (*W)(vb + a, k) = -x;
+        if (B != nullptr) (*B)(k, a) = -x; else d.dtau_dv(k, a) = x;
         if (a == k) continue;
         const T y = dof_body[a] == b ? T(d.P.col(a).dot(d.beta.col(k)) + d.Q.col(a).dot(S.col(k))) : T(Sa.dot(Kk));
-        d.dtau_dv(a, k) = y;
-        if (W != nullptr) (*W)(vb + k, a) = -y;
+        if (B != nullptr) (*B)(a, k) = -y; else d.dtau_dv(a, k) = y;
       }
     }
     const int pb = parent[b];
@@ -166,13 +162,13 @@ void rnea_derivatives_velocity_terms(MechanismState<T>& state, InverseDynamicsDe
 }
 
 // Part 2, at v̇ (null: v̇ = 0): accelerations, subtree forces, τ, and with `derivatives`
-// the columns α, G, E and ∂τ/∂q (with `W`, also W(c, r) = −∂τ_r/∂q_c). Needs part 1's
-// composites.
-template <typename T>
+// the columns α, G, E and ∂τ/∂q (into d.dtau_dq, or with `B` as B(r, c) = −∂τ_r/∂q_c).
+// Needs part 1's composites.
+template <typename T, typename RowMat = MatX<T>>
 void rnea_derivatives_acceleration_terms(MechanismState<T>& state, const T* vdot,
                                          InverseDynamicsDerivatives<T>& d,
                                          ExternalWrenches<T> external, bool derivatives,
-                                         MatX<T>* W = nullptr) {
+                                         RowMat* B = nullptr) {
   const Mechanism& m = state.mechanism();
   const int nb = m.num_bodies();
   const int* parent = m.parent_bodies().data();
@@ -224,18 +220,15 @@ void rnea_derivatives_acceleration_terms(MechanismState<T>& state, const T* vdot
           const int a = *p;
           T x = Pk.dot(d.alpha.col(a)) + Qk.dot(d.psi.col(a));
           if (has_external) x += Ek.dot(S.col(a));
-          d.dtau_dq(k, a) = x;
-          if (W != nullptr) (*W)(a, k) = -x;
+          if (B != nullptr) (*B)(k, a) = -x; else d.dtau_dq(k, a) = x;
           if (a == k) continue;
           if (dof_body[a] == b) {
             T y = d.P.col(a).dot(d.alpha.col(k)) + d.Q.col(a).dot(d.psi.col(k));
             if (has_external) y += d.E.col(a).dot(S.col(k));
-            d.dtau_dq(a, k) = y;
-            if (W != nullptr) (*W)(k, a) = -y;
+            if (B != nullptr) (*B)(a, k) = -y; else d.dtau_dq(a, k) = y;
           } else {
             const T y = S.col(a).dot(Gk);
-            d.dtau_dq(a, k) = y;
-            if (W != nullptr) (*W)(k, a) = -y;
+            if (B != nullptr) (*B)(a, k) = -y; else d.dtau_dq(a, k) = y;
           }
         }
       }
@@ -268,7 +261,7 @@ void inverse_dynamics_derivatives(MechanismState<T>& state, const VecX<T>& vdot,
                                   InverseDynamicsDerivatives<T>& out,
                                   std::type_identity_t<ExternalWrenches<T>> external) {
   assert(vdot.size() == state.nv());
-  detail::rnea_derivatives_velocity_terms(state, out);
+  detail::rnea_derivatives_velocity_terms(state, out, out.mass_matrix, static_cast<MatX<T>*>(nullptr));
   detail::rnea_derivatives_acceleration_terms(state, vdot.data(), out, external, true);
 }
 
