@@ -77,6 +77,25 @@ std::string case_name(const ::testing::TestParamInfo<std::tuple<int, bool>>& inf
 INSTANTIATE_TEST_SUITE_P(Trees, AbaDerivatives, ::testing::Combine(::testing::Values(0, 1, 2, 3), ::testing::Bool()),
                          case_name);
 
+// The portable row solve (used on CPUs without AVX2/FMA) gives the same derivatives.
+TEST(AbaDerivativesSolve, PortableMatchesSimd) {
+  for (const Mechanism& m : {floating_atlas(), mixed_tree(24, true)}) {
+    MechanismState<double> state(m);
+    ForwardDynamicsDerivatives<double> simd(m), portable(m);
+    std::mt19937 rng(6);
+    set_random_state(state, rng);
+    const VecX<double> tau = random_vector(m.nv(), rng);
+    forward_dynamics_derivatives(state, tau, simd);
+    detail::forward_dynamics_derivatives_simd = false;
+    forward_dynamics_derivatives(state, tau, portable);
+    detail::forward_dynamics_derivatives_simd = true;
+    EXPECT_LT(relative_error(portable.dvdot_dq, simd.dvdot_dq), 1e-12);
+    EXPECT_LT(relative_error(portable.dvdot_dv, simd.dvdot_dv), 1e-12);
+    EXPECT_LT(relative_error(portable.dvdot_dtau, simd.dvdot_dtau), 1e-12);
+    EXPECT_GT(simd.dvdot_dq.norm(), 0.0);
+  }
+}
+
 void expect_no_allocation(const Mechanism& m) {
   MechanismState<double> state(m);
   InverseDynamicsDerivatives<double> id(m);

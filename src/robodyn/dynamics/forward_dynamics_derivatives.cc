@@ -12,6 +12,9 @@
 #endif
 
 namespace robodyn {
+
+bool detail::forward_dynamics_derivatives_simd = true;
+
 namespace {
 
 // Solves M Y = B in place (Y = B on entry) for a row-major nv × nv B with the LᵀDL factor of
@@ -121,7 +124,7 @@ __attribute__((target("avx2,fma"))) void tree_ltdl_solve_rows_avx2(const MatX<do
 void tree_ltdl_solve_rows(const MatX<double>& H, const int* ancestors, const int* offsets, const int* subtree_end,
                           RowMatX<double>& Y) {
   static const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  if (avx2) {
+  if (avx2 && detail::forward_dynamics_derivatives_simd) {
     tree_ltdl_solve_rows_avx2(H, ancestors, offsets, subtree_end, Y);
   } else {
     tree_ltdl_solve_rows<double>(H, ancestors, offsets, subtree_end, Y);

@@ -41,6 +41,12 @@ void forward_dynamics_derivatives(MechanismState<T>& state, const VecX<T>& tau,
                                   ForwardDynamicsDerivatives<T>& out,
                                   std::type_identity_t<ExternalWrenches<T>> external = {});
 
+namespace detail {
+/// Testing hook: false forces the portable (Eigen) row solve instead of the AVX2/FMA kernel
+/// that is otherwise used when the CPU has it.
+extern bool forward_dynamics_derivatives_simd;
+}  // namespace detail
+
 extern template struct ForwardDynamicsDerivatives<double>;
 extern template void forward_dynamics_derivatives(MechanismState<double>&, const VecX<double>&,
                                                   ForwardDynamicsDerivatives<double>&,
