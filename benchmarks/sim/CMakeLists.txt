@@ -11,3 +11,9 @@ if(TARGET robodyn_sim)
   target_compile_definitions(robodyn-sim-bench PRIVATE ROBODYN_MODELS_DIR="${ROBODYN_MODELS_DIR}")
   set_target_properties(robodyn-sim-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endif()
+if(TARGET robodyn-sim-bench AND TARGET robodyn_mujoco_peer AND ROBODYN_BUILD_TESTS)
+  add_test(NAME robodyn_sim_bench_standing
+           COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:robodyn-sim-bench>
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_standing.cmake)
+  set_tests_properties(robodyn_sim_bench_standing PROPERTIES TIMEOUT 120)
+endif()

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "allocation_counter.h"
 #include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/sim/sim.h"
 
@@ -77,6 +78,13 @@ TEST(RosenbrockReuse, JacobianIncludesAContinuousController) {
     // difference of a linear law (exact up to rounding, ~1e-7 relative to gains of 50).
     EXPECT_LT((J.col(j) - (fp - fm) / 2e-6).cwiseAbs().maxCoeff(), 1e-5) << j;
   }
+  // A fresh J (controller differences included) every step, still without allocation.
+  ros.set_jacobian_reuse(1);
+  double t = 1e-3;
+  testing::AllocationCounter counter;
+  for (int i = 0; i < 3; ++i) t += ros.step(t, x, 1.0);
+  EXPECT_EQ(counter.count(), 0u);
+  EXPECT_EQ(ros.jacobian_evaluations(), 4);
 }
 
 struct Standing {
