@@ -29,6 +29,12 @@ TEST(Interval, OutwardRoundingEnclosesExactResults) {
   const Interval tiny = Interval(1.0) + Interval(1e-30);
   EXPECT_EQ(tiny.lower(), 1.0);
   EXPECT_GT(tiny.upper(), 1.0);
+  const Interval zero = Interval(0.0) * Interval(0.1);  // exact zeros stay exact
+  EXPECT_EQ(zero.lower(), 0.0);
+  EXPECT_EQ(zero.upper(), 0.0);
+  const Interval underflow = Interval(1e-200) * Interval(1e-200);  // rounds to 0: widened
+  EXPECT_LT(underflow.lower(), 0.0 + 1e-300);
+  EXPECT_GT(underflow.upper(), 0.0);
   const Interval root2 = sqrt(Interval(2.0));
   EXPECT_LE(std::fma(root2.lower(), root2.lower(), -2.0), 0.0);
   EXPECT_GE(std::fma(root2.upper(), root2.upper(), -2.0), 0.0);

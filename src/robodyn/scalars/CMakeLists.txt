@@ -1,7 +1,7 @@
 # Non-standard scalar types (issue 8): intervals (Boost.Interval), symbolic expressions
 # (GiNaC, optional) and linear error propagation. Their own target, so the ordinary
 # library build compiles none of these instantiations.
-set(ROBODYN_SCALARS_SOURCES interval.cc interval_tangent.cc measurement.cc band_plot.cc)
+set(ROBODYN_SCALARS_SOURCES interval.cc interval_tangent.cc measurement.cc measurement_simulation.cc band_plot.cc)
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
   pkg_check_modules(GINAC QUIET IMPORTED_TARGET ginac)

@@ -34,9 +34,13 @@ inline double two_sum_error(double a, double b, double s) {
   return (a - (s - bb)) + (b - bb);
 }
 
+// Near the underflow range an FMA residual may itself be rounded (to 0): report "unknown".
+inline double residual(double r, double result) {
+  return std::abs(result) < 1e-290 ? std::numeric_limits<double>::quiet_NaN() : r;
+}
 // x / y = q + r / y with r = x − q y exact (FMA): the sign of the error, or NaN if unknown.
 inline double div_error_sign(double q, double x, double y) {
-  const double r = std::fma(-q, y, x);
+  const double r = residual(std::fma(-q, y, x), q);
   if (std::isnan(r) || !std::isfinite(q)) return std::numeric_limits<double>::quiet_NaN();
   return r == 0.0 ? 0.0 : ((r > 0.0) == (y > 0.0) ? 1.0 : -1.0);
 }
@@ -57,13 +61,20 @@ struct OutwardRounding {
   double add_up(double x, double y) { const double s = x + y; return upper(s, two_sum_error(x, y, s)); }
   double sub_down(double x, double y) { return add_down(x, -y); }
   double sub_up(double x, double y) { return add_up(x, -y); }
-  double mul_down(double x, double y) { const double p = x * y; return lower(p, std::fma(x, y, -p)); }
-  double mul_up(double x, double y) { const double p = x * y; return upper(p, std::fma(x, y, -p)); }
-  double div_down(double x, double y) { const double q = x / y; return lower(q, div_error_sign(q, x, y)); }
-  double div_up(double x, double y) { const double q = x / y; return upper(q, div_error_sign(q, x, y)); }
+  // A zero factor, dividend or radicand gives an exact 0 (rotation matrices are full of them).
+  double mul_down(double x, double y) {
+    const double p = x * y;
+    return x == 0.0 || y == 0.0 ? p : lower(p, residual(std::fma(x, y, -p), p));
+  }
+  double mul_up(double x, double y) {
+    const double p = x * y;
+    return x == 0.0 || y == 0.0 ? p : upper(p, residual(std::fma(x, y, -p), p));
+  }
+  double div_down(double x, double y) { const double q = x / y; return x == 0.0 ? q : lower(q, div_error_sign(q, x, y)); }
+  double div_up(double x, double y) { const double q = x / y; return x == 0.0 ? q : upper(q, div_error_sign(q, x, y)); }
   double median(double x, double y) { return 0.5 * (x + y); }
-  double sqrt_down(double x) { const double s = std::sqrt(x); return lower(s, std::fma(-s, s, x)); }
-  double sqrt_up(double x) { const double s = std::sqrt(x); return upper(s, std::fma(-s, s, x)); }
+  double sqrt_down(double x) { const double s = std::sqrt(x); return x == 0.0 ? s : lower(s, residual(std::fma(-s, s, x), x)); }
+  double sqrt_up(double x) { const double s = std::sqrt(x); return x == 0.0 ? s : upper(s, residual(std::fma(-s, s, x), x)); }
   double int_down(double x) { return std::floor(x); }
   double int_up(double x) { return std::ceil(x); }
   // Boost derives sin from cos on monotone pieces; glibc's cos is within one ulp.

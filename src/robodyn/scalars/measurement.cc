@@ -1,19 +1,16 @@
-// robodyn::Measurement's out-of-line parts and the algorithms instantiated for it (one
-// translation unit per scalar type, DESIGN §4): kinematics, mass matrix, inverse and forward
-// dynamics (ABA), and the simulator's ODE with the RK4 integrator.
+// robodyn::Measurement's out-of-line parts and the dynamics instantiated for it: kinematics,
+// mass matrix and inverse dynamics (the simulation parts are in measurement_simulation.cc,
+// so that neither translation unit takes long to compile, DESIGN §4).
 #include "robodyn/scalars/measurement_dynamics.h"
 
+#include <algorithm>
 #include <atomic>
 
 #include "robodyn/common/error.h"
-#include "robodyn/contact/soft_contact_impl.h"
-#include "robodyn/dynamics/articulated_body_impl.h"
 #include "robodyn/dynamics/dynamics_result_impl.h"
 #include "robodyn/dynamics/inverse_dynamics_impl.h"
 #include "robodyn/dynamics/mass_matrix_impl.h"
 #include "robodyn/dynamics/mechanism_state_impl.h"
-#include "robodyn/sim/mechanism_ode_impl.h"
-#include "robodyn/sim/runge_kutta4_impl.h"
 
 namespace robodyn {
 
@@ -73,7 +70,7 @@ Measurement& Measurement::combine(double a, const Measurement& o, double b, doub
       ++j;
     }
   }
-  p_ = out;
+  std::copy_n(out.begin(), n, p_.begin());
   n_ = n;
   v_ = value;
   return *this;
@@ -90,10 +87,5 @@ template void mass_matrix(MechanismState<M>&, MatX<M>&);
 template void inverse_dynamics(MechanismState<M>&, DynamicsResult<M>&, const VecX<M>&, VecX<M>&,
                                std::type_identity_t<ExternalWrenches<M>>);
 template void dynamics_bias(MechanismState<M>&, DynamicsResult<M>&, VecX<M>&, std::type_identity_t<ExternalWrenches<M>>);
-template void forward_dynamics_aba(MechanismState<M>&, DynamicsResult<M>&, const VecX<M>&,
-                                   std::type_identity_t<ExternalWrenches<M>>);
-template int SoftContact::compute(MechanismState<M>&, std::span<Force<M>>, std::type_identity_t<Eigen::Ref<VecX<M>>>) const;
-template class MechanismOde<M>;
-template class RungeKutta4Integrator<M>;
 
 }  // namespace robodyn

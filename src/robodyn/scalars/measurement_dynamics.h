@@ -1,7 +1,7 @@
-// What is instantiated for robodyn::Measurement (measurement.cc): MechanismState,
-// DynamicsResult, mass_matrix, inverse_dynamics, dynamics_bias, forward_dynamics_aba,
-// SoftContact::compute, MechanismOde and RungeKutta4Integrator — enough to propagate input
-// uncertainties through a simulation.
+// What is instantiated for robodyn::Measurement (measurement.cc and measurement_simulation.cc):
+// MechanismState, DynamicsResult, mass_matrix, inverse_dynamics, dynamics_bias,
+// forward_dynamics_aba, SoftContact::compute, MechanismOde and RungeKutta4Integrator — enough
+// to propagate input uncertainties through a simulation.
 #pragma once
 
 #include "robodyn/dynamics/dynamics.h"
