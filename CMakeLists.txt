@@ -53,3 +53,9 @@ endif()
 if(ROBODYN_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
+
+# Python bindings (issue 9): built only when pybind11, Python and numpy are found (python/
+# checks); nothing in the C++ build depends on them.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt)
+  add_subdirectory(python)
+endif()
