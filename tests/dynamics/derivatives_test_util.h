@@ -83,6 +83,14 @@ inline double relative_error(const MatX<double>& A, const MatX<double>& B) {
   return (A - B).cwiseAbs().maxCoeff() / (1.0 + B.cwiseAbs().maxCoeff());
 }
 
+/// Every joint type below a floating base with the fixed joints kept as bodies (nv = 0).
+inline Mechanism mixed_tree_unmerged(std::uint64_t seed) {
+  using J = JointType;
+  return random_tree_mechanism({J::revolute, J::fixed, J::spherical, J::prismatic, J::fixed, J::planar,
+                                J::revolute, J::floating, J::fixed, J::revolute},
+                               seed, true, {.merge_fixed_joints = false});
+}
+
 inline Mechanism floating_atlas() {
   return mechanism_from_urdf(std::string(ROBODYN_MODELS_DIR) + "/atlas/atlas.urdf", {.floating = true});
 }

@@ -20,6 +20,7 @@ Mechanism mechanism_for(int which) {
     case 0: return mixed_tree(21, false);
     case 1: return mixed_tree(22, true);
     case 2: return mixed_tree(23, true);
+    case 4: return mixed_tree_unmerged(25);
     default: return floating_atlas();
   }
 }
@@ -70,11 +71,11 @@ TEST_P(AbaDerivatives, MatchAutodiffAndFiniteDifferences) {
 }
 
 std::string case_name(const ::testing::TestParamInfo<std::tuple<int, bool>>& info) {
-  static const char* names[] = {"MixedFixed", "MixedFloating", "MixedFloating2", "Atlas"};
+  static const char* names[] = {"MixedFixed", "MixedFloating", "MixedFloating2", "Atlas", "UnmergedFixedJoints"};
   return std::string(names[std::get<0>(info.param)]) + (std::get<1>(info.param) ? "WithExternal" : "");
 }
 
-INSTANTIATE_TEST_SUITE_P(Trees, AbaDerivatives, ::testing::Combine(::testing::Values(0, 1, 2, 3), ::testing::Bool()),
+INSTANTIATE_TEST_SUITE_P(Trees, AbaDerivatives, ::testing::Combine(::testing::Values(0, 1, 2, 3, 4), ::testing::Bool()),
                          case_name);
 
 // The portable row solve (used on CPUs without AVX2/FMA) gives the same derivatives.

@@ -20,6 +20,7 @@ Mechanism mechanism_for(int which) {
     case 1: return mixed_tree(12, true);
     case 2: return mixed_tree(13, true);
     case 3: return chain_tree(14);
+    case 5: return mixed_tree_unmerged(15);
     default: return floating_atlas();
   }
 }
@@ -82,11 +83,11 @@ TEST_P(RneaDerivatives, MatchAutodiffAndFiniteDifferences) {
 }
 
 std::string case_name(const ::testing::TestParamInfo<std::tuple<int, bool>>& info) {
-  static const char* names[] = {"MixedFixed", "MixedFloating", "MixedFloating2", "Chain", "Atlas"};
+  static const char* names[] = {"MixedFixed", "MixedFloating", "MixedFloating2", "Chain", "Atlas", "UnmergedFixedJoints"};
   return std::string(names[std::get<0>(info.param)]) + (std::get<1>(info.param) ? "WithExternal" : "");
 }
 
-INSTANTIATE_TEST_SUITE_P(Trees, RneaDerivatives, ::testing::Combine(::testing::Values(0, 1, 2, 3, 4), ::testing::Bool()),
+INSTANTIATE_TEST_SUITE_P(Trees, RneaDerivatives, ::testing::Combine(::testing::Values(0, 1, 2, 3, 4, 5), ::testing::Bool()),
                          case_name);
 
 // The floating base's tangent columns: rotating the whole robot changes the gravity torques,
