@@ -44,7 +44,8 @@ Scene& scene() {
   return s;
 }
 
-void BM_AtlasStanding(benchmark::State& bench, IntegratorKind kind, double dt, int jacobian_reuse = 0) {
+void BM_AtlasStanding(benchmark::State& bench, IntegratorKind kind, double dt, int jacobian_reuse = 0,
+                      bool rosenbrock_adaptive = false) {
   Scene& sc = scene();
   const char* env = std::getenv("ROBODYN_SIM_BENCH_SECONDS");
   const double duration = env ? std::atof(env) : 2.0;
@@ -58,8 +59,10 @@ void BM_AtlasStanding(benchmark::State& bench, IntegratorKind kind, double dt, i
   options.integrator_options.abs_tol = options.integrator_options.rel_tol = 1e-4;
   options.contact = &sc.contact;
   options.integrator_options.jacobian_reuse = jacobian_reuse;
-  // Fixed steps: samples at a multiple of the step, so every step is a full dt.
-  options.sample_interval = kind == IntegratorKind::dormand_prince ? 0.01 : 10 * dt;
+  options.integrator_options.rosenbrock_adaptive = rosenbrock_adaptive;
+  // Fixed steps: samples at a multiple of the step, so every step is a full dt. Adaptive ROS2
+  // has no dense output: its samples cap its steps, hence every 50 ms.
+  options.sample_interval = kind == IntegratorKind::dormand_prince ? 0.01 : rosenbrock_adaptive ? 0.05 : 10 * dt;
   double wall = 0, cpu = 0, simulated = 0, com_dev = 0, slip = 0, com_min = INFINITY, com_max = -INFINITY;
   long steps = 0;
   bool ok = true;
@@ -110,6 +113,8 @@ BENCHMARK_CAPTURE(BM_AtlasStanding, ros2_8ms_jac100, IntegratorKind::rosenbrock2
 BENCHMARK_CAPTURE(BM_AtlasStanding, ros2_16ms_jac60, IntegratorKind::rosenbrock2, 16e-3, 60)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_AtlasStanding, ros2_25ms_jac40, IntegratorKind::rosenbrock2, 25e-3, 40)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_AtlasStanding, ros2_50ms_jac20, IntegratorKind::rosenbrock2, 50e-3, 20)->Unit(benchmark::kMillisecond)->Iterations(1);
+// Adaptive ROS2 (tolerances 1e-4, first trial step 5 ms, a Jacobian per 20 accepted steps).
+BENCHMARK_CAPTURE(BM_AtlasStanding, ros2_adaptive_tol1e-4, IntegratorKind::rosenbrock2, 5e-3, 20, true)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 #ifdef ROBODYN_HAVE_MUJOCO_PEER
 bench::MujocoStanding& mujoco_scene() {
@@ -190,12 +195,12 @@ class TableReporter : public benchmark::BenchmarkReporter {
     out << "\nAtlas standing on 12 foot points, median real-time factor: simulated s per wall s, and per CPU s\n"
            "of the simulating thread (what the ratio uses: the wall clock counts other processes too)\n";
     char line[240];
-    std::snprintf(line, sizeof line, "%-34s %9s %9s %13s\n", "run", "wall", "CPU", "CPU ÷ MuJoCo Euler 2 ms");
+    std::snprintf(line, sizeof line, "%-40s %9s %9s %13s\n", "run", "wall", "CPU", "CPU ÷ MuJoCo Euler 2 ms");
     out << line;
     for (const auto& [name, e] : rows_) {
       char ratio[32] = "-";
       if (mj_euler > 0) std::snprintf(ratio, sizeof ratio, "%.2f", e.cpu() / mj_euler);
-      std::snprintf(line, sizeof line, "%-34s %8.1fx %8.1fx %13s", name.c_str(), e.value(), e.cpu(), ratio);
+      std::snprintf(line, sizeof line, "%-40s %8.1fx %8.1fx %13s", name.c_str(), e.value(), e.cpu(), ratio);
       out << line;
       if (!e.completed) out << "   did not complete";
       if (e.com_min != 0) {

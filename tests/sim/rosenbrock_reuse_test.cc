@@ -15,7 +15,8 @@ namespace {
 Mechanism acrobot() { return mechanism_from_urdf(std::string(ROBODYN_MODELS_DIR) + "/rbd_test_urdf/Acrobot.urdf"); }
 
 // The Acrobot swinging 0.5 s from (0.4, −0.3, 1, 2) under a PD law.
-VecX<double> swing(const Mechanism& m, IntegratorKind kind, double dt, int reuse, bool controller_jacobian = true) {
+VecX<double> swing(const Mechanism& m, IntegratorKind kind, double dt, int reuse, bool controller_jacobian = true,
+                   double adaptive_tol = 0, long* rejected = nullptr) {
   FunctionController<double> pd([](double, MechanismState<double>& s, VecX<double>& tau) {
     tau = -20.0 * s.q() - 2.0 * s.v();
   });
@@ -27,10 +28,13 @@ VecX<double> swing(const Mechanism& m, IntegratorKind kind, double dt, int reuse
   o.integrator_options.dt = dt;
   o.integrator_options.jacobian_reuse = reuse;
   o.integrator_options.controller_jacobian = controller_jacobian;
+  o.integrator_options.rosenbrock_adaptive = adaptive_tol > 0;
+  o.integrator_options.abs_tol = o.integrator_options.rel_tol = adaptive_tol;
   o.sample_interval = 0;
   o.record = false;
   const auto r = simulate<double>(s, 0.5, &pd, o);
   EXPECT_TRUE(r.ok()) << r.message;
+  if (rejected) *rejected = r.rejected_steps;
   VecX<double> x(4);
   x << s.q(), s.v();
   return x;
@@ -53,6 +57,22 @@ TEST(RosenbrockReuse, SecondOrderEvenWithAFrozenJacobian) {
     EXPECT_GT(e2 / e3, 3.5) << c.reuse << " " << c.controller_jacobian << ": " << e2 << " " << e3;
     EXPECT_LT(e3, 2e-3) << c.reuse;
   }
+}
+
+TEST(RosenbrockReuse, AdaptiveStepsFollowTheTolerance) {
+  const Mechanism m = acrobot();
+  const VecX<double> reference = swing(m, IntegratorKind::rk4, 1e-5, 0);
+  long rejected = 0;
+  // A first trial step of 0.2 s (far too long) must be cut down by rejections.
+  const double e4 = (swing(m, IntegratorKind::rosenbrock2, 0.2, 10, true, 1e-4, &rejected) - reference).norm();
+  EXPECT_GT(rejected, 0);
+  const double e6 = (swing(m, IntegratorKind::rosenbrock2, 0.2, 10, true, 1e-6) - reference).norm();
+  const double e8 = (swing(m, IntegratorKind::rosenbrock2, 0.2, 10, true, 1e-8) - reference).norm();
+  // The local error is controlled, the global one follows roughly in proportion (measured:
+  // 1.3e-4 at 1e-4 with 5 rejections, ~1e-6 at 1e-6).
+  EXPECT_LT(e4, 1e-2);
+  EXPECT_LT(e6, e4 / 10) << e4 << " " << e6;
+  EXPECT_LT(e8, e6 / 10) << e6 << " " << e8;
 }
 
 TEST(RosenbrockReuse, JacobianIncludesAContinuousController) {
@@ -92,7 +112,7 @@ struct Standing {
   double com_deviation, foot_slip;
 };
 
-Standing stand_ros2(double dt, int reuse, bool controller_jacobian) {
+Standing stand_ros2(double dt, int reuse, bool controller_jacobian, bool adaptive = false) {
   static const Mechanism m = mechanism_from_urdf(std::string(ROBODYN_MODELS_DIR) + "/atlas/atlas.urdf", {.floating = true});
   static const SoftContact contact(m, contact_points_from_collisions(m), {HalfSpace::ground()}, atlas_contact_model());
   MechanismState<double> state(m);
@@ -106,8 +126,10 @@ Standing stand_ros2(double dt, int reuse, bool controller_jacobian) {
   o.integrator_options.dt = dt;
   o.integrator_options.jacobian_reuse = reuse;
   o.integrator_options.controller_jacobian = controller_jacobian;
+  o.integrator_options.rosenbrock_adaptive = adaptive;
+  o.integrator_options.abs_tol = o.integrator_options.rel_tol = 1e-4;
   o.contact = &contact;
-  o.sample_interval = dt;
+  o.sample_interval = adaptive ? 0.05 : dt;
   o.on_sample = [&](double, MechanismState<double>& s) {
     monitor.update(s);
     return true;
@@ -126,6 +148,11 @@ TEST(RosenbrockReuse, AtlasStandsAt25msWithTheControllerInTheJacobian) {
   // The PD hold explicit over a 25 ms step (its light links' modes reach 450 /s): it falls apart.
   const Standing without = stand_ros2(25e-3, 40, false);
   EXPECT_TRUE(!without.result.ok() || without.com_deviation > 0.02) << without.com_deviation;
+  // Adaptive at tolerances 1e-4 from a 5 ms first step.
+  const Standing adaptive = stand_ros2(5e-3, 20, true, true);
+  ASSERT_TRUE(adaptive.result.ok()) << adaptive.result.message;
+  EXPECT_LT(adaptive.com_deviation, 0.02);
+  EXPECT_LT(adaptive.foot_slip, 1e-3);
 }
 
 }  // namespace

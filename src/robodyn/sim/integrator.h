@@ -31,6 +31,7 @@ struct IntegratorOptions {
   double max_step = 0.05;    ///< adaptive: upper bound [s]
   int jacobian_reuse = 0;    ///< ros2: steps per Jacobian (0: the method's default, 10)
   bool controller_jacobian = true;  ///< ros2: a continuous controller's ∂τ/∂(q, v) in J
+  bool rosenbrock_adaptive = false;  ///< ros2: step-size control with abs_tol / rel_tol
 };
 
 template <typename T>

@@ -1,6 +1,7 @@
 // Rosenbrock2Integrator (rosenbrock.h).
 #include "robodyn/sim/rosenbrock.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "robodyn/common/error.h"
@@ -91,33 +92,79 @@ void Rosenbrock2Integrator::controller_derivative(double t, const VecX<double>& 
 }
 
 double Rosenbrock2Integrator::step(double t, VecX<double>& x, double h_max) {
-  const double h = std::min(dt_, h_max);
   const double gamma = 1.0 + 1.0 / std::sqrt(2.0);
   MechanismOde<double>& f = *this->ode_;
   bool ok = f.derivatives(t, x, f0_);
   const int contacts = f.contacts_in_last_evaluation();
-  if (!have_jacobian_ || age_ >= reuse_ || contacts != contacts_at_jacobian_) {
-    controller_derivative(t, x);
-    jacobian(t, x, f.tau(), J_);
-    have_jacobian_ = true;
-    age_ = 0;
-    contacts_at_jacobian_ = contacts;
-    h_factored_ = 0.0;
+  bool limited = false;
+  double h = std::min(dt_, h_max);
+  if (adaptive_) {
+    h = std::min(h_, error_.max_step);
+    limited = h >= h_max;
+    if (limited) h = h_max;
   }
-  ++age_;
-  if (h != h_factored_) {
-    W_ = -(gamma * h) * J_;
-    W_.diagonal().array() += 1.0;
-    lu_.compute(W_);
-    h_factored_ = h;
+  bool fresh = false;
+  for (;;) {
+    if (!have_jacobian_ || age_ >= reuse_ || contacts != contacts_at_jacobian_) {
+      controller_derivative(t, x);
+      jacobian(t, x, f.tau(), J_);
+      have_jacobian_ = fresh = true;
+      age_ = 0;
+      contacts_at_jacobian_ = contacts;
+      h_factored_ = 0.0;
+    }
+    if (h != h_factored_) {
+      W_ = -(gamma * h) * J_;
+      W_.diagonal().array() += 1.0;
+      lu_.compute(W_);
+      h_factored_ = h;
+    }
+    k1_ = lu_.solve(f0_);
+    y_ = x + h * k1_;
+    ok &= f.derivatives(t + h, y_, f1_);
+    f1_ -= 2.0 * k1_;
+    k2_ = lu_.solve(f1_);
+    if (!adaptive_) {
+      ++age_;
+      x += h * (1.5 * k1_ + 0.5 * k2_);
+      return ok ? h : 0.0;
+    }
+    if (!ok) return 0.0;
+    // Embedded first-order solution x + h k₁: the estimate is x₁ − x̂₁ = h (k₁ + k₂) / 2.
+    double sum = 0.0;
+    const int n = static_cast<int>(x.size());
+    for (int i = 0; i < n; ++i) {
+      const double x1 = x[i] + h * (1.5 * k1_[i] + 0.5 * k2_[i]);
+      const double scale = error_.abs_tol + error_.rel_tol * std::max(std::abs(x[i]), std::abs(x1));
+      const double r = 0.5 * h * (k1_[i] + k2_[i]) / scale;
+      sum += r * r;
+    }
+    const double err = std::sqrt(sum / std::max(1, n));
+    if (err <= 1.0) {
+      ++age_;
+      x += h * (1.5 * k1_ + 0.5 * k2_);
+      // Second-order solution, first-order estimate: exponent 1/2. Growth below 1.5× keeps
+      // h (and its LU) unchanged; a step cut short for a tick or sample proposes nothing.
+      const double factor = err > 0 ? std::clamp(0.9 / std::sqrt(err), 0.2, 4.0) : 4.0;
+      if (!limited && (factor < 1.0 || factor > 1.5)) h_ = factor * h;
+      return h;
+    }
+    ++rejected_;
+    if (!std::isfinite(err)) h *= 0.2;
+    else h *= std::clamp(0.9 / std::sqrt(err), 0.2, 0.9);
+    h_ = h;
+    limited = false;
+    if (h < error_.min_step) return 0.0;
+    if (!fresh) age_ = reuse_;  // a rejection with an old J: take a fresh one
   }
-  k1_ = lu_.solve(f0_);
-  y_ = x + h * k1_;
-  ok &= f.derivatives(t + h, y_, f1_);
-  f1_ -= 2.0 * k1_;
-  k2_ = lu_.solve(f1_);
-  x += h * (1.5 * k1_ + 0.5 * k2_);
-  return ok ? h : 0.0;
+}
+
+void Rosenbrock2Integrator::set_error_control(const IntegratorOptions& options) {
+  if (!(options.abs_tol > 0 && options.rel_tol >= 0 && options.min_step > 0 && options.max_step >= options.min_step))
+    throw Error("Rosenbrock ROS2: expected abs_tol > 0, rel_tol >= 0, 0 < min_step <= max_step");
+  adaptive_ = true;
+  error_ = options;
+  h_ = dt_;
 }
 
 }  // namespace robodyn

@@ -12,6 +12,7 @@
 // terms cancel in the order conditions), so J and the LU of I − γhJ are kept for
 // `jacobian_reuse` steps and refreshed sooner only when the number of active contacts changes
 // (a contact appearing or leaving changes the stiff modes); the LU is also redone when h changes.
+// Optionally adaptive (set_error_control; IntegratorOptions::rosenbrock_adaptive in simulate).
 // Reference: Verwer, Spee, Blom & Hundsdorfer, "A second-order Rosenbrock method applied to
 // photochemical dispersion problems", SIAM J. Sci. Comput. 20 (1999), eq. 2.3; Hairer &
 // Wanner, "Solving ODEs II" (1996), §IV.7.
@@ -39,6 +40,12 @@ class Rosenbrock2Integrator : public Integrator<double> {
   /// Whether a continuous controller's ∂τ/∂(q, v) enters J (default true).
   void set_controller_jacobian(bool on) { controller_jacobian_ = on; }
   long jacobian_evaluations() const { return jacobians_; }
+  /// Step-size control from the embedded first-order solution x + h k₁ (Verwer et al. §2):
+  /// err = ‖h (k₁ + k₂) / 2 / (abs_tol + rel_tol·|x|)‖_RMS ≤ 1, h ← 0.9 h err^(−1/2); dt is
+  /// the first trial step. Never beyond h_max (ticks, samples) nor max_step.
+  void set_error_control(const IntegratorOptions& options);
+  bool adaptive() const { return adaptive_; }
+  long rejected_steps() const override { return rejected_; }
   /// The J the last step used (controller part included), nx × nx.
   const MatX<double>& last_jacobian() const { return J_; }
 
@@ -50,6 +57,10 @@ class Rosenbrock2Integrator : public Integrator<double> {
   bool have_jacobian_ = false, controller_jacobian_ = true;
   double h_factored_ = 0.0;
   long jacobians_ = 0;
+  bool adaptive_ = false;
+  IntegratorOptions error_;
+  double h_ = 0.0;
+  long rejected_ = 0;
   MechanismState<double> fd_state_;
   VecX<double> tau0_, tau_fd_;
   MatX<double> dtau_;  // nv × (nq + nv): the controller's ∂τ/∂(q, v), zero when held

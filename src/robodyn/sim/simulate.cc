@@ -78,6 +78,7 @@ SimulationResult<T> simulate(MechanismState<T>& state, double final_time, Contro
     if (auto* ros = dynamic_cast<Rosenbrock2Integrator*>(integrator.get())) {
       if (options.integrator_options.jacobian_reuse > 0) ros->set_jacobian_reuse(options.integrator_options.jacobian_reuse);
       ros->set_controller_jacobian(options.integrator_options.controller_jacobian);
+      if (options.integrator_options.rosenbrock_adaptive) ros->set_error_control(options.integrator_options);
     }
   }
   const int nq = ode.nq(), nv = ode.nv(), ns = ode.ns();
@@ -91,7 +92,9 @@ SimulationResult<T> simulate(MechanismState<T>& state, double final_time, Contro
   // Fixed-step methods sample at the nearest whole number of steps, so that samples never cut
   // a step short (a shortened step is a different, possibly less stable, discretization).
   double sample = options.sample_interval;
-  if (sample > 0 && options.integrator != IntegratorKind::dormand_prince) {
+  const bool adaptive = options.integrator == IntegratorKind::dormand_prince ||
+                        (options.integrator == IntegratorKind::rosenbrock2 && options.integrator_options.rosenbrock_adaptive);
+  if (sample > 0 && !adaptive) {
     const double dt = options.integrator_options.dt;
     sample = std::max(1.0, std::round(sample / dt)) * dt;
   }
@@ -160,7 +163,12 @@ SimulationResult<T> simulate(MechanismState<T>& state, double final_time, Contro
     } else {
       xs = x_prev;
       integrator->invalidate();
-      integrator->step(t0, xs, time - t0);
+      // An adaptive method without dense output may take more than one step to get there.
+      for (double tc = t0; tc < time - 1e-15 * (1.0 + time);) {
+        const double h = integrator->step(tc, xs, time - tc);
+        if (h <= 0) break;
+        tc = std::abs(tc + h - time) <= 1e-15 * (1.0 + time) ? time : tc + h;
+      }
       if (!quaternions_unit_by_method) renormalize(m, xs);
     }
   };
