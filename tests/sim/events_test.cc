@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "robodyn/dynamics/momentum.h"
 #include "robodyn/model/mechanism_builder.h"
 #include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/sim/sim.h"
@@ -109,6 +110,34 @@ TEST(Events, TimeConditionLandsOnItsTimeAndSamplesStopBeforeIt) {
   ASSERT_EQ(r.trajectory.size(), 14);  // t = 0, 0.01 … 0.12, 0.123
   EXPECT_NEAR(r.trajectory.t[12], 0.12, 1e-12);
   EXPECT_NEAR(height(s), 1.0 - 0.5 * 9.81 * 0.123 * 0.123, 1e-9);
+}
+
+TEST(Events, LimpAtlasStopsWhenItsCentreOfMassFallsBelowHalfAMetre) {
+  // Atlas on its 12 foot points with zero torque folds at the knees; only the feet touch the
+  // ground, so its CoM drops through 0.5 m. The condition reads the CoM from the state.
+  const Mechanism atlas = mechanism_from_urdf(std::string(ROBODYN_MODELS_DIR) + "/atlas/atlas.urdf", {.floating = true});
+  const SoftContact ground(atlas, contact_points_from_collisions(atlas), {HalfSpace::ground()}, atlas_contact_model());
+  for (IntegratorKind kind : {IntegratorKind::rk4, IntegratorKind::dormand_prince}) {
+    MechanismState<double> state(atlas);
+    set_atlas_nominal_configuration(state);
+    place_on_ground(state, ground);
+    SimulationOptions<double> o;
+    o.integrator = kind;
+    o.integrator_options.dt = 1e-3;
+    o.integrator_options.abs_tol = o.integrator_options.rel_tol = 1e-6;
+    o.contact = &ground;
+    o.stop_conditions = {{"CoM below 0.5 m", [](double, MechanismState<double>& s) { return center_of_mass(s).z() - 0.5; },
+                          StopCondition<double>::Direction::falling}};
+    const auto r = simulate<double>(state, 3.0, nullptr, o);
+    ASSERT_EQ(r.status, SimulationStatus::stopped_by_event) << integrator_name(kind) << ": " << r.message;
+    EXPECT_NE(r.message.find("'CoM below 0.5 m'"), std::string::npos);
+    EXPECT_GT(r.final_time, 0.2);  // a fall from 1.1 m takes at least √(2·0.6/g) = 0.35 s
+    // The kept state is on the crossed side, within |ż|·1e-9 s (|ż| < 10 m/s) of 0.5 m.
+    const double z = center_of_mass(state).z();
+    EXPECT_LE(z, 0.5) << integrator_name(kind);
+    EXPECT_GT(z, 0.5 - 1e-8) << integrator_name(kind);
+    EXPECT_EQ(r.trajectory.q.back(), state.q());
+  }
 }
 
 TEST(Events, MissingFunctionIsAnError) {
