@@ -51,7 +51,8 @@ void check_result(const Result& r, const Mechanism& m) {
 }
 
 Result* result_arg(const py::object& out, const Mechanism& m) {
-  if (out.is_none() || !py::isinstance<Result>(out)) return nullptr;
+  // Arrays first: PyArray_Check is a type compare, an isinstance of a bound class is slower.
+  if (out.is_none() || py::isinstance<py::array>(out) || !py::isinstance<Result>(out)) return nullptr;
   Result* r = out.cast<Result*>();
   check_result(*r, m);
   return r;

@@ -204,7 +204,7 @@ void init_control_impl(py::module_& m) {
       .def_readwrite("force_weight", &ContactSupport::force_weight)
       .def_readwrite("active", &ContactSupport::active);
 
-  py::class_<MomentumControllerOptions>(m, "MomentumControllerOptions")
+  py::class_<MomentumControllerOptions>(m, "MomentumControllerOptions", "QP settings of MomentumBasedController (momentum_based_controller.h).")
       .def(py::init<>())
       .def_readwrite("basis_vectors", &MomentumControllerOptions::basis_vectors)
       .def_readwrite("joint_regularization", &MomentumControllerOptions::joint_regularization)
@@ -215,27 +215,27 @@ void init_control_impl(py::module_& m) {
       .def_property_readonly("dimension", &MotionTask::dimension)
       .def_property_readonly("jacobian", &MotionTask::jacobian)
       .def_property_readonly("bias", &MotionTask::bias);
-  py::enum_<TaskFrame>(m, "TaskFrame").value("world", TaskFrame::world).value("body", TaskFrame::body);
-  py::class_<SpatialAccelerationTask, MotionTask, std::shared_ptr<SpatialAccelerationTask>>(m, "SpatialAccelerationTask")
+  py::enum_<TaskFrame>(m, "TaskFrame", "Coordinates of a task's spatial quantities.").value("world", TaskFrame::world).value("body", TaskFrame::body);
+  py::class_<SpatialAccelerationTask, MotionTask, std::shared_ptr<SpatialAccelerationTask>>(m, "SpatialAccelerationTask", "Spatial acceleration of body relative to base (6 rows).")
       .def(py::init<const Mechanism&, BodyId, BodyId, TaskFrame>(), py::arg("mechanism"), py::arg("body"),
            py::arg("base") = 0, py::arg("frame") = TaskFrame::world, py::keep_alive<1, 2>())
       .def("set_desired", [](SpatialAccelerationTask& t, const Vec6<double>& a) { t.set_desired(Motion<double>(a)); },
            py::arg("a"), "[angular; linear].");
-  py::class_<AngularAccelerationTask, MotionTask, std::shared_ptr<AngularAccelerationTask>>(m, "AngularAccelerationTask")
+  py::class_<AngularAccelerationTask, MotionTask, std::shared_ptr<AngularAccelerationTask>>(m, "AngularAccelerationTask", "Angular acceleration of body relative to base, world axes (3 rows).")
       .def(py::init<const Mechanism&, BodyId, BodyId>(), py::arg("mechanism"), py::arg("body"), py::arg("base") = 0,
            py::keep_alive<1, 2>())
       .def("set_desired", &AngularAccelerationTask::set_desired, py::arg("omega_dot"));
-  py::class_<PointAccelerationTask, MotionTask, std::shared_ptr<PointAccelerationTask>>(m, "PointAccelerationTask")
+  py::class_<PointAccelerationTask, MotionTask, std::shared_ptr<PointAccelerationTask>>(m, "PointAccelerationTask", "Classical world acceleration of a body point (3 rows).")
       .def(py::init<const Mechanism&, BodyId, const Vec3<double>&>(), py::arg("mechanism"), py::arg("body"),
            py::arg("p_B"), py::keep_alive<1, 2>())
       .def("set_desired", &PointAccelerationTask::set_desired, py::arg("a"));
-  py::class_<LinearMomentumRateTask, MotionTask, std::shared_ptr<LinearMomentumRateTask>>(m, "LinearMomentumRateTask")
+  py::class_<LinearMomentumRateTask, MotionTask, std::shared_ptr<LinearMomentumRateTask>>(m, "LinearMomentumRateTask", "Rate of linear momentum, m cddot (3 rows).")
       .def(py::init<const Mechanism&>(), py::arg("mechanism"), py::keep_alive<1, 2>())
       .def("set_desired", &LinearMomentumRateTask::set_desired, py::arg("hdot"));
-  py::class_<MomentumRateTask, MotionTask, std::shared_ptr<MomentumRateTask>>(m, "MomentumRateTask")
+  py::class_<MomentumRateTask, MotionTask, std::shared_ptr<MomentumRateTask>>(m, "MomentumRateTask", "Centroidal momentum rate [angular; linear] (6 rows).")
       .def(py::init<const Mechanism&>(), py::arg("mechanism"), py::keep_alive<1, 2>())
       .def("set_desired", [](MomentumRateTask& t, const Vec6<double>& h) { t.set_desired(Force<double>(h)); }, py::arg("hdot"));
-  py::class_<JointAccelerationTask, MotionTask, std::shared_ptr<JointAccelerationTask>>(m, "JointAccelerationTask")
+  py::class_<JointAccelerationTask, MotionTask, std::shared_ptr<JointAccelerationTask>>(m, "JointAccelerationTask", "A joint's accelerations (selects coordinates: a hard one fixes variables).")
       .def(py::init<const Mechanism&, JointId>(), py::arg("mechanism"), py::arg("joint"), py::keep_alive<1, 2>())
       .def("set_desired", py::overload_cast<double>(&JointAccelerationTask::set_desired), py::arg("vdot"));
 

@@ -60,7 +60,7 @@ void init_viz(py::module_& m) {
            py::arg("color") = viz::Rgba{}, py::arg("wireframe") = false, py::arg("kind") = viz::Material::Kind::lambert);
   py::class_<viz::Box>(m, "Box", "Box centred on its node; size = full lengths [m].")
       .def(py::init([](const Eigen::Vector3d& size) { return viz::Box{size}; }), py::arg("size"));
-  py::class_<viz::Sphere>(m, "Sphere").def(py::init([](double r) { return viz::Sphere{r}; }), py::arg("radius"));
+  py::class_<viz::Sphere>(m, "Sphere", "Sphere centred on its node [m].").def(py::init([](double r) { return viz::Sphere{r}; }), py::arg("radius"));
   py::class_<viz::Cylinder>(m, "Cylinder", "Axis along z.")
       .def(py::init([](double r, double l) { return viz::Cylinder{r, l}; }), py::arg("radius"), py::arg("length"));
   py::class_<viz::MeshFile>(m, "MeshFile", "An OBJ/STL/DAE mesh file carried in the message.")
