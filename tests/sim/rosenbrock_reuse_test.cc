@@ -46,7 +46,7 @@ TEST(RosenbrockReuse, SecondOrderEvenWithAFrozenJacobian) {
   // Second order: halving h divides the error by ≈ 4 (first order would give 2). Measured
   // ratios: J without the controller, fresh every step 3.9–4.0; J with it frozen at t = 0,
   // 4.4–5.2. (A fresh J with the controller gives smaller errors at 10 ms but ratios of only
-  // 2.7–3.3 over these steps, still rising towards 4 at 1.25 ms: not yet asymptotic.)
+  // 2.7–3.3 over these steps, rising to 3.9 by 0.16 ms: not yet asymptotic here.)
   struct Case { int reuse; bool controller_jacobian; };
   for (const Case c : {Case{1, false}, Case{100000, true}, Case{100000, false}}) {
     auto error = [&](double h) {
