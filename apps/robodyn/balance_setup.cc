@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "robodyn/common/error.h"
+#include "robodyn/control/standing_controller.h"
 #include "robodyn/dynamics/momentum.h"
 #include "robodyn/lcm/lcm.h"
 #include "robodyn/model/urdf_mechanism.h"
@@ -30,6 +31,7 @@ std::unique_ptr<Controller<double>> make_balance_controller(const std::string& n
                                                             MechanismState<double>& nominal_state,
                                                             const SoftContact& contact) {
   if (name == "pd-hold") return std::make_unique<PdHoldController>(make_pd_hold(nominal_state, &contact));
+  if (name == "qp") return std::make_unique<control::StandingController>(nominal_state.mechanism(), contact.points(), nominal_state);
   throw Error("--controller '" + name + "'; expected one of: " + kBalanceControllers);
 }
 

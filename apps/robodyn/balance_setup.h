@@ -1,6 +1,7 @@
 // Shared by `robodyn balance`, `sim-server` and `balance-controller`: the Atlas scene, the
-// ONE place that picks the balancing controller by name, and the simulator side of a
-// balancing run (in-process, or over LCM with the controller in another process).
+// ONE place that picks the balancing controller by name (pd-hold; qp = the control module's
+// StandingController), and the simulator side of a balancing run (in-process, or over LCM
+// with the controller in another process).
 #pragma once
 
 #include <memory>
@@ -14,7 +15,7 @@
 namespace robodyn::cli {
 
 /// The controllers `--controller` accepts, for help texts.
-inline constexpr const char* kBalanceControllers = "pd-hold";
+inline constexpr const char* kBalanceControllers = "pd-hold, qp";
 inline constexpr const char* kDefaultBalanceController = "pd-hold";
 
 /// The balancing controller called `name`, holding `nominal_state` (Atlas in its nominal

@@ -29,6 +29,10 @@ check "$pushed" "pushed 50 N" 50
 quiet=$("$robodyn" balance --headless --json --duration 2 --urdf "$urdf")
 node -e "const a = JSON.parse(process.argv[1]), b = JSON.parse(process.argv[2]);
 if (!(a.final_speed !== b.final_speed)) process.exit(1);" "$pushed" "$quiet" || fail "the push changed nothing"
+qp=$("$robodyn" balance --headless --json --duration 1 --urdf "$urdf" --controller qp)
+node -e "const d = JSON.parse(process.argv[1]);
+if (!(d.status === 'completed' && d.standing && d.controller === 'qp' && d.com_height.max_error < 0.02)) process.exit(1);" "$qp" ||
+  fail "QP controller: $qp"
 expect_error() {  # expect_error PATTERN command...
   local pattern=$1; shift
   local err
@@ -36,7 +40,7 @@ expect_error() {  # expect_error PATTERN command...
   [[ $(wc -l <<<"$err") == 1 ]] || fail "error is not one line: $err"
   grep -q -- "$pattern" <<<"$err" || fail "error '$err' does not mention '$pattern'"
 }
-expect_error "expected one of: pd-hold" "$robodyn" balance --headless --duration 0.1 --urdf "$urdf" --controller nope
+expect_error "expected one of: pd-hold, qp" "$robodyn" balance --headless --duration 0.1 --urdf "$urdf" --controller nope
 expect_error "explicit URL is required" "$robodyn" balance --headless --duration 0.1 --urdf "$urdf" --lcm ""
 expect_error "memq:// stays inside one process" "$robodyn" balance --headless --duration 0.1 --urdf "$urdf" --lcm memq://
 expect_error "explicit URL is required" "$robodyn" sim-server --duration 0.1 --urdf "$urdf" --lcm ""
