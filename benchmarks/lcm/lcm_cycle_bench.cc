@@ -42,8 +42,9 @@ std::string run(const std::string& command) {
   return output;
 }
 
-// Histogram of the cycle times: 10 µs bins up to the largest sample (log count axis, so the
-// tail is visible), with the median, p99 and max marked.
+// Histogram of the cycle times: 10–50 µs bins up to the largest sample (log count axis, so
+// the tail is visible), with the median, p99 and max marked; the legend sits mid-plot because
+// the max is always at the right end.
 void write_svg(const std::string& path, const std::vector<double>& us, const robodyn::lcm::CycleSummary& s,
                double deadline_us) {
   const double bin = s.max_us > 2000 ? 50.0 : (s.max_us > 500 ? 20.0 : 10.0);
@@ -86,11 +87,11 @@ void write_svg(const std::string& path, const std::vector<double>& us, const rob
   int row = 0;
   for (const auto& m : marks) {
     f << "<line x1=\"" << X(m.v) << "\" y1=\"" << topm << "\" x2=\"" << X(m.v) << "\" y2=\"" << topm + ph
-      << "\" stroke=\"" << m.color << "\" stroke-dasharray=\"4 3\"/>\n<text x=\"" << left + pw - 4 << "\" y=\""
-      << topm + 16 + 16 * row++ << "\" text-anchor=\"end\" fill=\"" << m.color << "\">" << m.name << " "
+      << "\" stroke=\"" << m.color << "\" stroke-dasharray=\"4 3\"/>\n<text x=\"" << left + 0.55 * pw << "\" y=\""
+      << topm + 16 + 16 * row++ << "\" fill=\"" << m.color << "\">" << m.name << " "
       << std::round(m.v * 10) / 10 << " µs</text>\n";
   }
-  f << "<text x=\"" << left + pw - 4 << "\" y=\"" << topm + 16 + 16 * row << "\" text-anchor=\"end\">min "
+  f << "<text x=\"" << left + 0.55 * pw << "\" y=\"" << topm + 16 + 16 * row << "\">min "
     << std::round(s.min_us * 10) / 10 << " µs; over the " << std::round(deadline_us) << " µs deadline: "
     << s.deadline_misses << "</text>\n</svg>\n";
 }
