@@ -32,7 +32,7 @@ void dispatch(const lcm_recv_buf_t* rbuf, const char* /*channel*/, void* user) {
 }  // namespace
 
 void LcmTransport::subscribe(const std::string& channel, Handler handler, int queue_capacity) {
-  auto sub = std::make_unique<Subscription>(Subscription{channel, std::move(handler), this});
+  auto sub = std::make_unique<Subscription>(Subscription{channel, std::move(handler)});
   lcm_subscription_t* s = lcm_subscribe(lcm_, channel.c_str(), &dispatch, &sub->handler);
   if (!s) throw Error("LCM: cannot subscribe to channel '" + channel + "' at " + url_);
   lcm_subscription_set_queue_capacity(s, queue_capacity);

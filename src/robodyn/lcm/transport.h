@@ -40,10 +40,9 @@ class LcmTransport {
   int drain();
 
  private:
-  struct Subscription {
+  struct Subscription {  // heap-held: liblcm keeps a pointer to the handler
     std::string channel;
     Handler handler;
-    LcmTransport* self;
   };
   std::string url_;
   _lcm_t* lcm_ = nullptr;
