@@ -37,6 +37,12 @@ set_target_properties(robodyn_python PROPERTIES
   CXX_VISIBILITY_PRESET hidden)
 target_link_libraries(robodyn_python PRIVATE robodyn_control robodyn_viz robodyn_sim robodyn_contact
   robodyn_qp robodyn_dynamics robodyn_model)
+# Uncertainty propagation with the Measurement scalar, when the scalars module is built.
+if(TARGET robodyn_scalars)
+  target_sources(robodyn_python PRIVATE src/scalars.cc)
+  target_link_libraries(robodyn_python PRIVATE robodyn_scalars)
+  target_compile_definitions(robodyn_python PRIVATE ROBODYN_PYTHON_SCALARS=1)
+endif()
 
 # The pure-Python part and the stubs, copied next to the extension.
 file(GLOB ROBODYN_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/robodyn/*)

@@ -407,3 +407,7 @@ class StandingController(Controller):
     com_target: _Vec
     posture_joints: list[int]
     momentum_controller: MomentumBasedController
+
+# Present when the scalars module is built (python/src/scalars.cc).
+def simulate_uncertain(mechanism: Mechanism, q0: _Vec, q_sigma: _Vec, dt: float, steps: int,
+                       sample_every: int = 1) -> tuple[_Vec, _Vec, _Vec]: ...

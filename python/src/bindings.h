@@ -72,5 +72,6 @@ void init_sim(py::module_& m);
 void init_viz(py::module_& m);
 void init_qp(py::module_& m);
 void init_control(py::module_& m);
+void init_scalars(py::module_& m);  // python/src/scalars.cc, with ROBODYN_PYTHON_SCALARS
 
 }  // namespace robodyn::python
