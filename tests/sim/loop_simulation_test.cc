@@ -1,7 +1,8 @@
 // Loop joints in simulation: MechanismOde goes through the constrained dynamics. A planar
 // four-bar swinging passively under gravity for 10 s keeps its loop closed with Baumgarte
 // stabilization, and without it conserves energy to the integrator's accuracy (the drift
-// falls by ~2⁴ when the RK4 step is halved); an evaluation allocates nothing.
+// falls by ~2⁴ when the RK4 step is halved); an evaluation allocates nothing; the Dual
+// instantiation agrees with double and with its central differences.
 #include <gtest/gtest.h>
 
 #include <Eigen/SVD>
@@ -127,6 +128,32 @@ TEST(LoopSimulation, EvaluationWithLoopJointsAllocatesNothing) {
   ode.derivatives(0.0, x, xdot);
   EXPECT_EQ(counter.count(), 0u);
   EXPECT_LT((ode.loop_workspace()->K * xdot.tail(m.nv()) + ode.loop_workspace()->k_s).norm(), 1e-9);
+}
+
+// The Dual instantiation (Rosenbrock's Jacobian sweeps) gives the same values, and its
+// tangents match central differences of the double evaluation (1e-6: differences at 1e-6
+// steps of a smooth function with second derivatives ~10).
+TEST(LoopSimulation, DualEvaluationMatchesDoubleAndItsDerivative) {
+  const Mechanism m = four_bar();
+  MechanismOde<double> ode(m, nullptr, nullptr);
+  MechanismOde<Dual> ode_d(m, nullptr, nullptr);
+  const VecX<double> x = initial_state(m);
+  VecX<double> xdot(ode.nx()), plus(ode.nx()), minus(ode.nx());
+  ode.derivatives(0.0, x, xdot);
+  const int k = m.nq();  // seed the crank's velocity
+  VecX<Dual> xd(ode.nx()), xdot_d(ode.nx());
+  for (int i = 0; i < x.size(); ++i) xd[i] = Dual(x[i], i == k ? 1.0 : 0.0);
+  ode_d.derivatives(0.0, xd, xdot_d);
+  const double h = 1e-6;
+  VecX<double> xp = x, xm = x;
+  xp[k] += h;
+  xm[k] -= h;
+  ode.derivatives(0.0, xp, plus);
+  ode.derivatives(0.0, xm, minus);
+  for (int i = 0; i < ode.nx(); ++i) {
+    EXPECT_NEAR(xdot_d[i].v, xdot[i], 1e-12 * (1 + std::abs(xdot[i])));
+    EXPECT_NEAR(xdot_d[i].d, (plus[i] - minus[i]) / (2 * h), 1e-6 * (1 + std::abs(xdot_d[i].d)));
+  }
 }
 
 }  // namespace
