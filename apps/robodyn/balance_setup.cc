@@ -19,6 +19,7 @@
 #include "robodyn/control/standing_controller.h"
 #include "robodyn/dynamics/momentum.h"
 #include "robodyn/lcm/lcm.h"
+#include "robodyn/lcm/private_network.h"
 #include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/sim/disturbance.h"
 #include "robodyn/sim/sim.h"
@@ -223,6 +224,10 @@ nlohmann::json run_balance(const BalanceRunOptions& o) {
       throw Error("--lcm " + o.lcm_url + ": memq:// stays inside one process, so the controller process cannot "
                   "reach it; use udpm://239.255.76.67:7667?ttl=0 inside a private network namespace (docs/lcm.md), "
                   "or leave out --lcm to run the controller in-process");
+    // Everything with a socket (LCM, the controller process) is made inside the private
+    // network, which the thread then leaves, so the viewer below serves the host's 127.0.0.1.
+    std::optional<lcm::PrivateMulticastNetwork> network;
+    if (o.private_network) network.emplace();
     transport = std::make_unique<lcm::LcmTransport>(o.lcm_url);
     lcm::SimulatorLinkOptions lo;
     lo.period = period;
@@ -234,6 +239,7 @@ nlohmann::json run_balance(const BalanceRunOptions& o) {
     if (o.spawn_controller)
       child.start({"balance-controller", "--lcm", o.lcm_url, "--controller", o.controller, "--urdf", urdf,
                    "--rt-priority", std::to_string(o.rt_priority), "--cpu", std::to_string(o.cpu)});
+    if (network) network->leave();
   }
   PushOptions push;
   push.body = scene.mechanism.find_body("pelvis");
@@ -303,6 +309,7 @@ nlohmann::json run_balance(const BalanceRunOptions& o) {
   nlohmann::json doc = {
       {"mode", link ? "lcm" : "in-process"},
       {"lcm_url", o.lcm_url},
+      {"private_network", link && o.private_network},
       {"controller", o.controller},
       {"urdf", urdf},
       {"rate", o.rate},

@@ -48,6 +48,8 @@ struct BalanceRunOptions {
   double dt = 0.0;                   ///< RK4 step [s]; 0: half a controller period
   std::string lcm_url;               ///< empty: the controller runs in this process
   bool spawn_controller = false;     ///< with lcm_url: fork/exec `robodyn balance-controller`
+  bool private_network = false;      ///< create LCM and the controller inside a private network
+                                     ///< namespace (lcm::PrivateMulticastNetwork), then leave it
   double timeout_ms = 50.0;          ///< watchdog: wait per tick for the command
   double push = 0.0;                 ///< horizontal push on the pelvis [N] (along +x)
   double push_time = 1.0;            ///< [s]

@@ -48,4 +48,10 @@ console.log(process.argv[2] + ': cycle median ' + c.median.toFixed(1) + ' us, p9
 }
 check "${out%%---*}" "standing"
 check "${out##*---}" "pushed 50 N"
+# Without an outer namespace: balance makes its own private network for a udpm URL (LCM and
+# the controller process inside, then the simulator's thread leaves it).
+own=$("$robodyn" balance --lcm "$url" --duration 2 --headless --json --urdf "$models/atlas/atlas.urdf" \
+  --rt-priority 20 --cpu "$cpu") || fail "balance in its own private network failed: $own"
+grep -q '"private_network": true' <<<"$own" || fail "private network not used: $own"
+check "$own" "own private network"
 echo "two processes over udpm in a network namespace OK"

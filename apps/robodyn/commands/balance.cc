@@ -18,6 +18,7 @@ struct Options {
   bool headless = false;
   bool view = false;
   bool json = false;
+  bool private_network = true;
 };
 
 void print_text(const nlohmann::json& d) {
@@ -40,6 +41,7 @@ void run(const Options& opt) {
   cli::BalanceRunOptions o = opt.run;
   o.view = !opt.headless || opt.view;
   o.spawn_controller = !o.lcm_url.empty();
+  o.private_network = opt.private_network && (o.lcm_url.rfind("udpm://", 0) == 0 || o.lcm_url.rfind("mpudpm://", 0) == 0);
   o.quiet = opt.json;
   const nlohmann::json doc = cli::run_balance(o);
   if (opt.json) std::cout << doc.dump(2) << "\n";
@@ -57,6 +59,10 @@ void setup(CLI::App& app) {
   cmd->add_option("--lcm", o.run.lcm_url,
                   "Run the controller as a second process talking at this LCM URL (udpm:// only inside a "
                   "private network namespace; see docs/lcm.md)");
+  cmd->add_flag("--private-network,!--no-private-network", o.private_network,
+                "With a udpm:// URL (default on): run LCM and the controller inside a private network namespace "
+                "made for the run (needs root), so no packet can leave the machine; the viewer still serves on "
+                "127.0.0.1. --no-private-network: use the current namespace (one you made with unshare --net)");
   cmd->add_option("--controller", o.run.controller, std::string("Balancing controller: ") + cli::kBalanceControllers);
   cmd->add_option("--push", o.run.push, "Push the pelvis along +x with this force [N] for --push-duration s")
       ->check(CLI::Number);
