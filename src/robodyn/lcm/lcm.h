@@ -9,11 +9,13 @@
 // Protocol:    SimulatorLink (simulator side: publish state, wait for its command, watchdog,
 //              control-cycle times), ControllerNode (controller side), channel names,
 //              CycleStats.
+// Network:     PrivateMulticastNetwork — a network namespace with only lo, set up for udpm.
 #pragma once
 
 #include "robodyn/lcm/channels.h"
 #include "robodyn/lcm/controller_node.h"
 #include "robodyn/lcm/conversions.h"
 #include "robodyn/lcm/cycle_stats.h"
+#include "robodyn/lcm/private_network.h"
 #include "robodyn/lcm/sim_link.h"
 #include "robodyn/lcm/transport.h"
