@@ -9,6 +9,8 @@
 #include <random>
 
 #include "bindings.h"
+#include "robodyn/dynamics/forward_dynamics_derivatives.h"
+#include "robodyn/dynamics/inverse_dynamics_derivatives.h"
 #include "robodyn/dynamics/loop_constraints.h"
 
 namespace robodyn::python {
@@ -261,6 +263,31 @@ void init_dynamics(py::module_& m) {
     auto& st = s.get();
     return relative_transform(st, body_arg(a, st.mechanism()), body_arg(b, st.mechanism()));
   }, py::arg("state"), py::arg("A"), py::arg("B"), "X_AB = X_WA^-1 X_WB.");
+
+  // Derivatives: one workspace per call (they are for exploration, not the inner loop).
+  m.def("inverse_dynamics_derivatives", [](State& s, const py::handle& vdot, const py::object& wrenches) {
+    auto& st = s.get();
+    std::vector<Force<double>> buf;
+    const auto w = span_of(wrenches_arg(wrenches, *s.data, buf));
+    s.data->in1 = vector_arg(vdot, st.nv(), "vdot");
+    InverseDynamicsDerivatives<double> d(st.mechanism());
+    inverse_dynamics_derivatives(st, s.data->in1, d, w);
+    return py::dict(py::arg("dtau_dq") = d.dtau_dq, py::arg("dtau_dv") = d.dtau_dv,
+                    py::arg("mass_matrix") = d.mass_matrix, py::arg("tau") = d.tau);
+  }, py::arg("state"), py::arg("vdot"), py::arg("wrenches") = py::none(),
+  "{'dtau_dq', 'dtau_dv', 'mass_matrix', 'tau'} by the analytical RNEA derivatives (dq in the "
+  "q-tangent convention of docs/dynamics.md).");
+  m.def("forward_dynamics_derivatives", [](State& s, const py::handle& tau, const py::object& wrenches) {
+    auto& st = s.get();
+    std::vector<Force<double>> buf;
+    const auto w = span_of(wrenches_arg(wrenches, *s.data, buf));
+    s.data->in1 = vector_arg(tau, st.nv(), "tau");
+    ForwardDynamicsDerivatives<double> d(st.mechanism());
+    forward_dynamics_derivatives(st, s.data->in1, d, w);
+    return py::dict(py::arg("dvdot_dq") = d.dvdot_dq, py::arg("dvdot_dv") = d.dvdot_dv,
+                    py::arg("dvdot_dtau") = d.dvdot_dtau, py::arg("vdot") = d.vdot);
+  }, py::arg("state"), py::arg("tau"), py::arg("wrenches") = py::none(),
+  "{'dvdot_dq', 'dvdot_dv', 'dvdot_dtau', 'vdot'} by the analytical ABA derivatives.");
 
   m.def("num_loop_constraints", &num_loop_constraints, py::arg("mechanism"));
   m.def("loop_constraints", [](State& s) {

@@ -137,3 +137,23 @@ def test_loop_joints(models):
     assert K.shape == (rd.num_loop_constraints(mech), mech.nv)
     vdot, lam = rd.constrained_forward_dynamics(state, np.zeros(mech.nv))
     assert np.linalg.norm(K @ vdot + k) < 1e-6
+
+
+def test_derivatives_match_finite_differences(acrobot_path):
+    mech = rd.Mechanism.from_urdf(acrobot_path)  # revolute only: q-tangent = dq
+    state = rd.MechanismState(mech)
+    state.q, state.v = np.array([0.3, -0.7]), np.array([0.4, 1.1])
+    vdot, tau = np.array([0.2, -0.5]), np.array([0.1, 0.3])
+    d = rd.inverse_dynamics_derivatives(state, vdot)
+    f = rd.forward_dynamics_derivatives(state, tau)
+    np.testing.assert_allclose(d["tau"], rd.inverse_dynamics(state, vdot), rtol=1e-14)  # another pass: ulps
+    np.testing.assert_allclose(f["dvdot_dtau"] @ rd.mass_matrix(state), np.eye(2), atol=1e-12)
+    h, q0 = 1e-6, state.q.copy()
+    for k in range(2):
+        e = np.eye(2)[k]
+        state.q = q0 + h * e
+        plus, fplus = rd.inverse_dynamics(state, vdot), rd.forward_dynamics_aba(state, tau)
+        state.q = q0 - h * e
+        minus, fminus = rd.inverse_dynamics(state, vdot), rd.forward_dynamics_aba(state, tau)
+        np.testing.assert_allclose(d["dtau_dq"][:, k], (plus - minus) / (2 * h), atol=1e-7)
+        np.testing.assert_allclose(f["dvdot_dq"][:, k], (fplus - fminus) / (2 * h), atol=1e-6)
