@@ -1,4 +1,4 @@
-// robodyn-lcm-bench [--duration 10] [--rt-priority 20] [--cpu 1] [--realtime R] [--out DIR]
+// robodyn-lcm-bench [--duration 10] [--controller pd-hold] [--rt-priority 20] [--cpu 1] [--realtime R] [--out DIR]
 // The paper's Figure 5: runs `robodyn balance --lcm udpm://… --headless` (simulator and
 // controller as two processes, lock step at 300 Hz) inside a private network namespace it
 // creates with `unshare --net`, reads back every control-cycle time (publishing a state →
@@ -21,7 +21,7 @@ namespace {
 struct Args {
   double duration = 10.0, realtime = 0.0;
   int rt_priority = 20, cpu = 1;
-  std::string out = ".";
+  std::string out = ".", controller = "pd-hold";
 };
 
 std::string shell_quote(const std::string& s) {
@@ -106,9 +106,10 @@ int main(int argc, char** argv) {
     else if (k == "--rt-priority") a.rt_priority = std::stoi(v);
     else if (k == "--realtime") a.realtime = std::stod(v);
     else if (k == "--cpu") a.cpu = std::stoi(v);
+    else if (k == "--controller") a.controller = v;
     else if (k == "--out") a.out = v;
     else {
-      std::cerr << "usage: robodyn-lcm-bench [--duration S] [--rt-priority N] [--cpu C] [--realtime R] [--out DIR]\n";
+      std::cerr << "usage: robodyn-lcm-bench [--duration S] [--controller pd-hold|qp] [--rt-priority N] [--cpu C] [--realtime R] [--out DIR]\n";
       return 2;
     }
   }
@@ -121,7 +122,8 @@ int main(int argc, char** argv) {
     const std::string log = a.out + "/lcm_cycle_samples.txt";
     std::ostringstream balance;
     balance << shell_quote(ROBODYN_EXE) << " balance --lcm 'udpm://239.255.76.67:7667?ttl=0' --headless --json"
-            << " --duration " << a.duration << " --rt-priority " << a.rt_priority << " --cpu " << a.cpu << " --realtime " << a.realtime
+            << " --duration " << a.duration << " --controller " << shell_quote(a.controller)
+            << " --rt-priority " << a.rt_priority << " --cpu " << a.cpu << " --realtime " << a.realtime
             << " --urdf " << shell_quote(ROBODYN_MODELS_DIR "/atlas/atlas.urdf") << " --cycle-log " << shell_quote(log);
     const std::string script = "set -e; ip link set lo up; ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo; " +
                                balance.str();
@@ -134,10 +136,10 @@ int main(int argc, char** argv) {
     if (s.count == 0) throw std::runtime_error("no cycle times in " + log);
     write_svg(a.out + "/lcm_cycle_histogram.svg", stats.samples(), s, deadline_us);
     std::ofstream(a.out + "/lcm_cycle.json") << json;
-    std::printf("control cycle over LCM (udpm in a network namespace, %ld cycles, SCHED_FIFO %d, CPU %d, realtime %g):\n"
+    std::printf("control cycle over LCM (%s, udpm in a network namespace, %ld cycles, SCHED_FIFO %d, CPU %d, realtime %g):\n"
                 "  min %.1f us, median %.1f us, p99 %.1f us, max %.1f us; over the %.0f us deadline: %ld\n"
                 "  summary %s/lcm_cycle.json, histogram %s/lcm_cycle_histogram.svg\n",
-                s.count, a.rt_priority, a.cpu, a.realtime, s.min_us, s.median_us, s.p99_us, s.max_us, deadline_us,
+                a.controller.c_str(), s.count, a.rt_priority, a.cpu, a.realtime, s.min_us, s.median_us, s.p99_us, s.max_us, deadline_us,
                 s.deadline_misses, a.out.c_str(), a.out.c_str());
     const bool late = json.find("\"late_commands\": 0") == std::string::npos;
     if (late) std::printf("  some commands were late (see lcm_cycle.json)\n");
