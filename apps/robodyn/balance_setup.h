@@ -15,8 +15,9 @@
 namespace robodyn::cli {
 
 /// The controllers `--controller` accepts, for help texts.
-inline constexpr const char* kBalanceControllers = "pd-hold, qp";
-inline constexpr const char* kDefaultBalanceController = "pd-hold";
+inline constexpr const char* kBalanceControllers = "qp, pd-hold";
+/// The momentum-based QP standing controller (control/standing_controller.h).
+inline constexpr const char* kDefaultBalanceController = "qp";
 
 /// The balancing controller called `name`, holding `nominal_state` (Atlas in its nominal
 /// stance on `contact`). robodyn::Error for an unknown name.
