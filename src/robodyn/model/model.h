@@ -8,6 +8,9 @@
 // Joints:    joint_transform, velocity_to_configuration_derivative,
 //            configuration_derivative_to_velocity, normalize_configuration,
 //            zero_configuration, random_configuration (joint_kinematics.h).
+// Editing:   attach, remove_joint, replace_joint, submechanism, reroot, maximal_coordinates,
+//            each returning a new Mechanism, with a StateMap between the two
+//            (mechanism_editing.h); URDF out: mechanism_to_urdf, write_urdf (urdf_writer.h).
 // Look-ups:  Mechanism::find_body / find_joint / find_frame throw with the closest names.
 #pragma once
 
@@ -16,3 +19,4 @@
 #include "robodyn/model/joint_kinematics.h"
 #include "robodyn/model/mechanism.h"
 #include "robodyn/model/mechanism_builder.h"
+#include "robodyn/model/mechanism_editing.h"
