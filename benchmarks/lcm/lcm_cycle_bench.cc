@@ -1,4 +1,4 @@
-// robodyn-lcm-bench [--duration 10] [--controller pd-hold] [--rt-priority 20] [--cpu 1] [--realtime R] [--out DIR]
+// robodyn-lcm-bench [--duration 10] [--controller qp] [--rt-priority 20] [--cpu 1] [--realtime R] [--out DIR]
 // The paper's Figure 5: runs `robodyn balance --lcm udpm://… --headless` (simulator and
 // controller as two processes, lock step at 300 Hz) inside a private network namespace it
 // creates with `unshare --net`, reads back every control-cycle time (publishing a state →
@@ -21,7 +21,7 @@ namespace {
 struct Args {
   double duration = 10.0, realtime = 0.0;
   int rt_priority = 20, cpu = 1;
-  std::string out = ".", controller = "pd-hold";
+  std::string out = ".", controller = "qp";
 };
 
 std::string shell_quote(const std::string& s) {
@@ -109,7 +109,7 @@ int main(int argc, char** argv) {
     else if (k == "--controller") a.controller = v;
     else if (k == "--out") a.out = v;
     else {
-      std::cerr << "usage: robodyn-lcm-bench [--duration S] [--controller pd-hold|qp] [--rt-priority N] [--cpu C] [--realtime R] [--out DIR]\n";
+      std::cerr << "usage: robodyn-lcm-bench [--duration S] [--controller qp|pd-hold] [--rt-priority N] [--cpu C] [--realtime R] [--out DIR]\n";
       return 2;
     }
   }
