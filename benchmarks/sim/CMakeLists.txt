@@ -1,7 +1,7 @@
 # robodyn-sim-bench: real-time factor of Atlas standing under the PD hold on flat ground with
 # its 12 foot points, per integrator and step; MuJoCo on the same scene when the peer is built.
 if(TARGET robodyn_sim)
-  add_executable(robodyn-sim-bench atlas_standing_bench.cc)
+  add_executable(robodyn-sim-bench atlas_standing_bench.cc strandbeest_walking_bench.cc)
   target_link_libraries(robodyn-sim-bench PRIVATE benchmark::benchmark robodyn_sim)
   if(TARGET robodyn_mujoco_peer)
     target_sources(robodyn-sim-bench PRIVATE mujoco_standing.cc mujoco_standing.h)

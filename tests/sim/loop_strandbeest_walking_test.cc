@@ -11,6 +11,7 @@
 #include "robodyn/dynamics/loop_constraints.h"
 #include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/sim/sim.h"
+#include "robodyn/sim/strandbeest.h"
 
 namespace robodyn {
 namespace {
@@ -18,35 +19,17 @@ namespace {
 TEST(LoopSimulation, StrandbeestWalksOnFlatGround) {
   const Mechanism m = mechanism_from_urdf(std::string(ROBODYN_MODELS_DIR) + "/strandbeest/Strandbeest.urdf",
                                           {.floating = true});
-  std::vector<ContactPoint> feet;
-  for (BodyId b = 1; b < m.num_bodies(); ++b)
-    if (m.body(b).name.find("bars_g_h_i") != std::string::npos)
-      feet.push_back({m.body(b).name, b, Vec3<double>(0, 0, 0.49)});  // StrandbeestRobot.jl's foot point
+  const std::vector<ContactPoint> feet = strandbeest_feet(m);
   ASSERT_EQ(feet.size(), 12u);
   const SoftContact ground(m, feet, {HalfSpace::ground()},
                            {{.k = 500e3, .alpha = 0.2, .n = 1.5}, {.mu = 1.0, .k = 20e3, .b = 100.0}});
-  // Start at the middle of every joint's range, as StrandbeestRobot.jl does (from the zero
-  // configuration the loops close in an assembly with legs folded upward), then close.
   MechanismState<double> state(m);
-  VecX<double> q0 = state.q();
-  for (const Joint& j : m.joints())
-    if (j.nq == 1 && std::isfinite(j.limits.position_lower[0]) && std::isfinite(j.limits.position_upper[0]))
-      q0[j.q_index] = 0.5 * (j.limits.position_lower[0] + j.limits.position_upper[0]);
-  state.set_q(q0);
-  ASSERT_LT(close_loops(state, 1e-12, 200), 1e-9);
-  double z_min = std::numeric_limits<double>::infinity();
-  for (const ContactPoint& f : feet) z_min = std::min(z_min, state.X_WB(f.body).transform_point(f.p_B).z());
-  VecX<double> q = state.q();
-  q[6] -= z_min;  // lowest foot on the ground
-  state.set_q(q);
-  const Vec3<double> start = q.segment<3>(4);
-  const int crank = m.joint(m.find_joint("joint_crossbar_crank")).v_index;
-  FunctionController<double> motor([crank](double, MechanismState<double>& s, VecX<double>& tau) {
-    tau[crank] = -10.0 * (s.v()[crank] - 2.0);
-  });
+  set_strandbeest_start_configuration(state, feet);
+  const Vec3<double> start = state.q().segment<3>(4);
+  FunctionController<double> motor = strandbeest_crank_motor(m);
   SimulationOptions<double> o;
   o.integrator = IntegratorKind::rk4;
-  o.integrator_options.dt = 1e-3;
+  o.integrator_options.dt = 2.5e-3;  // the same walk as at 1 ms to 1e-5 m, 2.5× cheaper
   o.contact = &ground;
   o.sample_interval = 0.05;
   const double duration = 3.0;

@@ -22,4 +22,5 @@
 #include "robodyn/sim/simulate.h"
 #include "robodyn/sim/pd_hold.h"
 #include "robodyn/sim/standing.h"
+#include "robodyn/sim/strandbeest.h"
 #include "robodyn/sim/recording.h"
