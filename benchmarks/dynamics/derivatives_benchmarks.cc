@@ -5,25 +5,15 @@
 // on this machine class.
 #include <benchmark/benchmark.h>
 
-#include "atlas_states.h"
+#include "robodyn_atlas.h"
 #include "robodyn/dynamics/dynamics.h"
-#include "robodyn/model/urdf_mechanism.h"
 
 namespace robodyn::bench {
 namespace {
 
-struct DerivativesAtlas {
-  Mechanism mechanism = mechanism_from_urdf(atlas_urdf(), {.floating = true});
-  MechanismState<double> state{mechanism};
+struct DerivativesAtlas : RobodynAtlasPool {
   InverseDynamicsDerivatives<double> id{mechanism};
   ForwardDynamicsDerivatives<double> fd{mechanism};
-  std::vector<DynamicsSample> samples = random_floating_samples(mechanism.nv() - 6);
-  const DynamicsSample& next(std::size_t& k) {
-    const DynamicsSample& s = samples[k++ % samples.size()];
-    state.mutable_q() = s.q;
-    state.mutable_v() = s.v;
-    return s;
-  }
 };
 
 DerivativesAtlas& atlas() {
