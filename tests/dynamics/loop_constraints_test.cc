@@ -7,6 +7,7 @@
 #include <Eigen/SVD>
 
 #include "allocation_counter.h"
+#include "four_bar_mechanism.h"
 #include "dynamics_test_util.h"
 #include "robodyn/dynamics/loop_constraints.h"
 #include "robodyn/model/urdf_mechanism.h"
@@ -14,43 +15,8 @@
 namespace robodyn {
 namespace {
 
-SpatialInertia<double> rod(double length) {  // along x from the joint, 1 kg
-  Mat3<double> I = Mat3<double>::Zero();
-  I(1, 1) = I(2, 2) = length * length / 12.0;
-  I(0, 0) = 1e-3;
-  return SpatialInertia<double>::from_com(1.0, Vec3<double>(length / 2, 0, 0), I);
-}
-
-// Crank 1 m at the origin, rocker at 2 m on the ground: closes with coupler 2 m and rocker
-// 1.5 m; a 0.3 m coupler and rocker cannot reach across.
 Mechanism four_bar(double coupler_length = 2.0, double rocker_length = 1.5) {
-  MechanismBuilder b("four_bar");
-  const BodyId crank = b.add_body("crank", rod(1.0));
-  const BodyId coupler = b.add_body("coupler", rod(coupler_length));
-  const BodyId rocker = b.add_body("rocker", rod(rocker_length));
-  auto revolute = [&](const char* name, BodyId parent, BodyId child, Vec3<double> at) {
-    JointSpec s;
-    s.name = name;
-    s.type = JointType::revolute;
-    s.parent = parent;
-    s.child = child;
-    s.X_PJ.p = at;
-    s.axis = Vec3<double>::UnitY();
-    b.add_joint(s);
-  };
-  revolute("ground_crank", 0, crank, {0, 0, 0});
-  revolute("crank_coupler", crank, coupler, {1, 0, 0});
-  revolute("ground_rocker", 0, rocker, {2, 0, 0});
-  LoopJoint l;
-  l.name = "coupler_rocker";
-  l.type = JointType::revolute;
-  l.body1 = rocker;
-  l.body2 = coupler;
-  l.X_1J.p = Vec3<double>(rocker_length, 0, 0);
-  l.X_2J.p = Vec3<double>(coupler_length, 0, 0);
-  l.axis = Vec3<double>::UnitY();
-  b.add_loop_joint(l);
-  return b.build();
+  return testing::four_bar_mechanism(coupler_length, rocker_length);
 }
 
 double loop_error(MechanismState<double>& state) {
