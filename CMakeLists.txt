@@ -19,7 +19,10 @@ option(ROBODYN_BUILD_EXAMPLES "Build the examples" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  # base_dir makes the cached paths relative, so clones and worktrees in other folders share
+  # one cache (a clean-clone CI build then mostly hits it).
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}
+      ${CCACHE_PROGRAM})
 endif()
 
 # Designated initializers ({.floating = true}) leave the other fields at their defaults on purpose.
