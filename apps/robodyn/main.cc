@@ -1,30 +1,65 @@
-// robodyn: one executable, one subcommand per task (DESIGN §10). Errors are one line on
-// stderr and a non-zero exit; `--json` output goes to stdout.
+// robodyn: one executable, one subcommand per task (docs/cli.md). Errors are one line on
+// stderr — and, with --json, also a JSON document on stdout — with the exit codes of
+// docs/cli.md: 0 success, 1 error, 2 usage, 3 solved but not optimal (qp-solve), 130/143 when
+// interrupted by SIGINT/SIGTERM after finishing the output.
 #include <algorithm>
+#include <cstring>
 #include <exception>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "apps/robodyn/command_registry.h"
+#include "apps/robodyn/exit_codes.h"
+#include "apps/robodyn/option_validators.h"
 #include "robodyn/common/error.h"
+#include "robodyn/common/interrupt.h"
+
+namespace {
+
+bool wants_json(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], "--json") == 0) return true;
+  return false;
+}
+
+int report_error(const std::string& what, int code, bool json) {
+  std::cerr << "robodyn: " << (code == robodyn::cli::kExitUsage ? "usage error: " : "error: ") << what << "\n";
+  if (json)
+    std::cout << nlohmann::json{{"status", "error"}, {"error", what}, {"exit_code", code}}.dump(2) << "\n";
+  return code;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
+  using namespace robodyn::cli;
   CLI::App app{"robodyn: rigid-body dynamics, simulation, viewing and QP control"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "robodyn 0.1.0");
-  auto& commands = robodyn::cli::registered_commands();
-  std::sort(commands.begin(), commands.end(),
-            [](const auto& a, const auto& b) { return a.name < b.name; });
+  auto& commands = registered_commands();
+  std::sort(commands.begin(), commands.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
   for (auto& command : commands) command.setup(app);
+  forbid_non_finite_numbers(app);
+  robodyn::install_interrupt_handlers();
+  const bool json = wants_json(argc, argv);
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);
+    return report_error(e.what(), kExitUsage, json);
+  } catch (const ExitWith& e) {
+    return e.code();
   } catch (const robodyn::Error& e) {
-    std::cerr << "robodyn: error: " << e.what() << "\n";
-    return 1;
+    return report_error(e.what(), kExitError, json);
   } catch (const std::exception& e) {
-    std::cerr << "robodyn: error: " << e.what() << "\n";
-    return 2;
+    return report_error(e.what(), kExitError, json);
   }
-  return 0;
+  if (robodyn::interrupt_requested()) return interrupted_exit_code();
+  return kExitSuccess;
 }

@@ -34,6 +34,7 @@ struct StateData {
   MatX<double> M;
   VecX<double> in1, in2, out;
   Mat6X<double> J;
+  std::vector<VecX<double>> retired_s;  // buffers of s before each resize_s (views may read them)
 };
 
 /// The Python MechanismState: the data plus cached views of q and v (their buffers never
@@ -42,6 +43,7 @@ struct State {
   explicit State(MechanismPtr m);
   std::shared_ptr<StateData> data;
   py::object q_view, v_view;  // read-only, created on first access
+  std::vector<py::weakref> s_views;  // views of the current s buffer (made read-only on resize)
   int editing = 0;            // open edit_q()/edit_v() blocks
   MechanismState<double>& get();  // throws robodyn::Error while an edit block is open
 };
@@ -53,9 +55,20 @@ struct Result {
   py::object mass_matrix_view, bias_view, vdot_view, tau_view;
 };
 
+/// The object behind a shared pointer argument, or TypeError "what: expected T, got None":
+/// pybind11 turns None into an empty shared_ptr, which must never reach C++ code.
+template <typename T>
+T& require(const std::shared_ptr<T>& p, const char* what, const char* type_name) {
+  if (!p) throw py::type_error(std::string(what) + ": expected a " + type_name + ", got None");
+  return *p;
+}
+
 /// A numpy array viewing `ptr` (column-major rows × cols, or 1-D when cols < 0), kept alive
 /// by `owner`.
 py::array view(double* ptr, py::ssize_t rows, py::ssize_t cols, std::shared_ptr<void> owner, bool writeable);
+
+/// TypeError unless `a` is float64 in the machine's byte order.
+void check_float64(const py::array& a, const char* what);
 
 /// A checked float64 vector of size n (n < 0: any size) from a numpy array or a sequence:
 /// wrong dtype or shape raises TypeError/ValueError naming `what`. No conversion of arrays.

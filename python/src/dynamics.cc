@@ -5,6 +5,7 @@
 // `with state.edit_q() as q:` (a writable view), during which every algorithm on the state
 // refuses to run and at whose end the caches are invalidated and the view made read-only.
 // s has no caches, so its view is writable.
+#include <algorithm>
 #include <chrono>
 #include <random>
 
@@ -12,6 +13,7 @@
 #include "robodyn/dynamics/forward_dynamics_derivatives.h"
 #include "robodyn/dynamics/inverse_dynamics_derivatives.h"
 #include "robodyn/dynamics/loop_constraints.h"
+#include "robodyn/model/joint_kinematics.h"
 
 namespace robodyn::python {
 namespace {
@@ -33,7 +35,8 @@ const std::vector<Force<double>>* wrenches_arg(const py::object& w, StateData& d
   const int nb = d.mechanism->num_bodies();
   if (!py::isinstance<py::array>(w)) throw py::type_error("wrenches: expected a float64 array (num_bodies, 6)");
   auto a = py::reinterpret_borrow<py::array>(w);
-  if (a.dtype().num() != py::detail::npy_api::NPY_DOUBLE_ || a.ndim() != 2 || a.shape(0) != nb || a.shape(1) != 6)
+  check_float64(a, "wrenches");
+  if (a.ndim() != 2 || a.shape(0) != nb || a.shape(1) != 6)
     throw py::value_error("wrenches: expected a float64 array of shape (" + std::to_string(nb) +
                           ", 6): one world wrench [torque; force] about the origin per body");
   auto r = a.unchecked<double, 2>();
@@ -73,6 +76,38 @@ BodyId body_arg(const py::handle& b, const Mechanism& m) {
   return id;
 }
 
+// q from Python: the right size, finite, and unit quaternions (a zero quaternion would make
+// every rotation NaN without an error).
+VecX<double> configuration_arg(State& s, const py::handle& x) {
+  const Mechanism& m = *s.data->mechanism;
+  VecX<double> q = vector_arg(x, m.nq(), "q");
+  for (int i = 0; i < q.size(); ++i)
+    if (!std::isfinite(q[i])) throw py::value_error("q[" + std::to_string(i) + "] is not finite");
+  for (const Joint& j : m.joints())
+    if (!is_configuration_normalized(j, q.data() + j.q_index, 1e-6))
+      throw py::value_error("q: the quaternion of joint '" + j.name + "' (q[" + std::to_string(j.q_index) +
+                            "..]) is not a unit quaternion; normalize it (or call normalize_q() after an edit)");
+  return q;
+}
+
+// resize_s: the old buffer is retired (kept alive) and every view of it made read-only, so a
+// view taken before the resize can neither write freed memory nor pretend to be the new s.
+void resize_additional_state(State& s, long ns) {
+  constexpr long kMaxAdditionalStates = 10'000'000;
+  if (ns < 0 || ns > kMaxAdditionalStates)
+    throw py::value_error("resize_s: ns = " + std::to_string(ns) + "; expected 0.." +
+                          std::to_string(kMaxAdditionalStates));
+  MechanismState<double>& state = s.get();
+  for (py::weakref& w : s.s_views) {
+    py::object a = w();
+    if (!a.is_none()) py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  }
+  s.s_views.clear();
+  s.data->retired_s.emplace_back();  // the old buffer lives on: old views keep reading valid memory
+  s.data->retired_s.back().swap(state.mutable_s());
+  state.resize_s(static_cast<int>(ns));
+}
+
 Vec6<double> vec6(const Force<double>& f) { return f.vector(); }
 Vec6<double> vec6(const Motion<double>& f) { return f.vector(); }
 
@@ -105,7 +140,7 @@ void init_dynamics(py::module_& m) {
       .def_property_readonly("nv", [](State& s) { return s.data->state.nv(); })
       .def_property(
           "q", [](State& s) { return cached_view(s.q_view, const_cast<VecX<double>&>(s.data->state.q()), s.data); },
-          [](State& s, const py::handle& x) { s.get().set_q(vector_arg(x, s.data->state.nq(), "q")); },
+          [](State& s, const py::handle& x) { s.get().set_q(configuration_arg(s, x)); },
           "Configuration (nq): a read-only view; assigning copies in and invalidates every cache.")
       .def_property(
           "v", [](State& s) { return cached_view(s.v_view, const_cast<VecX<double>&>(s.data->state.v()), s.data); },
@@ -115,11 +150,18 @@ void init_dynamics(py::module_& m) {
           "s",
           [](State& s) {  // not cached: resize_s (and simulate with contact) may move the buffer
             VecX<double>& x = s.data->state.mutable_s();
-            return view(x.data(), x.size(), -1, s.data, true);
+            py::array a = view(x.data(), x.size(), -1, s.data, true);
+            if (s.s_views.size() >= 64)  // forget views that no longer exist
+              s.s_views.erase(std::remove_if(s.s_views.begin(), s.s_views.end(),
+                                             [](py::weakref& w) { return w().is_none(); }),
+                              s.s_views.end());
+            s.s_views.push_back(py::weakref(a));
+            return a;
           },
           [](State& s, const py::handle& x) { s.get().set_s(vector_arg(x, s.data->state.s().size(), "s")); },
           "Additional (contact friction) state: a writable view, valid until s is resized.")
-      .def("set_q", [](State& s, const py::handle& x) { s.get().set_q(vector_arg(x, s.data->state.nq(), "q")); }, py::arg("q"))
+      .def("set_q", [](State& s, const py::handle& x) { s.get().set_q(configuration_arg(s, x)); }, py::arg("q"),
+           "Copies q in (finite, unit quaternions within 1e-6) and invalidates every cache.")
       .def("set_v", [](State& s, const py::handle& x) { s.get().set_v(vector_arg(x, s.data->state.nv(), "v")); }, py::arg("v"))
       .def("set_s", [](State& s, const py::handle& x) { s.get().set_s(vector_arg(x, s.data->state.s().size(), "s")); }, py::arg("s"))
       .def("edit_q", [](std::shared_ptr<State> s) { return Edit{std::move(s), false, py::none()}; },
@@ -127,7 +169,8 @@ void init_dynamics(py::module_& m) {
            "the block ends, then every cache is invalidated.")
       .def("edit_v", [](std::shared_ptr<State> s) { return Edit{std::move(s), true, py::none()}; },
            "The same for v (velocity caches).")
-      .def("resize_s", [](State& s, int ns) { s.get().resize_s(ns); }, py::arg("ns"), "Resizes s (zeroed); earlier s views become invalid.")
+      .def("resize_s", [](State& s, long ns) { resize_additional_state(s, ns); }, py::arg("ns"),
+           "Resizes s (zeroed). Earlier s views keep their old values and become read-only.")
       .def("set_zero", [](State& s) { s.get().set_zero(); }, "q = zero configuration (unit quaternions), v = 0, s = 0.")
       .def("normalize_q", [](State& s) { s.get().normalize_q(); })
       .def("invalidate", [](State& s) { s.data->state.invalidate(); }, "Marks every cache stale.")

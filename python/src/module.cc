@@ -9,7 +9,7 @@
 namespace robodyn::python {
 
 StateData::StateData(MechanismPtr m)
-    : mechanism(std::move(m)), state(*mechanism), result(*mechanism), M(mechanism->nv(), mechanism->nv()),
+    : mechanism((require(m, "mechanism", "Mechanism"), std::move(m))), state(*mechanism), result(*mechanism), M(mechanism->nv(), mechanism->nv()),
       in1(mechanism->nv()), in2(mechanism->nv()), out(mechanism->nv()), J(6, mechanism->nv()) {}
 
 State::State(MechanismPtr m) : data(std::make_shared<StateData>(std::move(m))) {}
@@ -39,12 +39,15 @@ std::string shape_string(const py::array& a) {
   s << (a.ndim() == 1 ? ",)" : ")");
   return s.str();
 }
+}  // namespace
+
 void check_float64(const py::array& a, const char* what) {
-  if (a.dtype().num() != py::detail::npy_api::NPY_DOUBLE_)
-    throw py::type_error(std::string(what) + ": expected a float64 array, got " +
+  // A '>f8' array has the float64 type number but the other byte order: read in place it
+  // would be garbage, so it is refused like any other dtype.
+  if (a.dtype().num() != py::detail::npy_api::NPY_DOUBLE_ || !a.dtype().attr("isnative").cast<bool>())
+    throw py::type_error(std::string(what) + ": expected a native float64 array, got " +
                          std::string(py::str(a.dtype())) + " (convert with np.asarray(x, dtype=float))");
 }
-}  // namespace
 
 Eigen::Map<const VecX<double>, 0, Eigen::InnerStride<>> vector_arg(const py::handle& h, py::ssize_t n,
                                                                    const char* what) {

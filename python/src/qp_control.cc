@@ -272,7 +272,8 @@ void init_control_impl(py::module_& m) {
       m, "StandingController", "A humanoid balancing on both feet (CoM, pelvis, feet, posture tasks).")
       .def(py::init([](MechanismPtr mech, const std::vector<ContactPoint>& points, State& nominal,
                        StandingControllerOptions o) {
-             return std::make_shared<StandingController>(*mech, points, nominal.get(), std::move(o));
+             return std::make_shared<StandingController>(require(mech, "mechanism", "Mechanism"), points, nominal.get(),
+                                                         std::move(o));
            }),
            py::arg("mechanism"), py::arg("points"), py::arg("nominal"), py::arg("options") = StandingControllerOptions{},
            py::keep_alive<1, 2>())

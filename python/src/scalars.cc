@@ -9,6 +9,7 @@ namespace robodyn::python {
 void init_scalars(py::module_& m) {
   m.def("simulate_uncertain", [](MechanismPtr mech, const py::handle& q0, const py::handle& q_sigma, double dt,
                                  int steps, int sample_every) {
+    require(mech, "mechanism", "Mechanism");
     const int nq = mech->nq(), nv = mech->nv();
     const auto q = vector_arg(q0, nq, "q0");
     const auto sq = vector_arg(q_sigma, nq, "q_sigma");

@@ -12,7 +12,10 @@
 namespace robodyn::python {
 
 FunctionControllerPy::FunctionControllerPy(MechanismPtr m, py::function f)
-    : mechanism_(std::move(m)), f_(std::move(f)), borrowed_(std::make_shared<State>(mechanism_)) {}
+    : mechanism_((require(m, "mechanism", "Mechanism"), std::move(m))), f_(std::move(f)),
+      borrowed_(std::make_shared<State>(mechanism_)) {
+  if (!f_ || f_.is_none()) throw py::type_error("f: expected a callable f(t, state, tau), got None");
+}
 
 void FunctionControllerPy::compute(double t, MechanismState<double>& state, VecX<double>& tau) {
   py::gil_scoped_acquire gil;
@@ -73,7 +76,7 @@ void init_sim(py::module_& m) {
                        const SoftContactModel& model) {
              auto c = std::make_shared<ContactPy>();
              c->mechanism = mech;
-             c->contact = std::make_unique<SoftContact>(*mech, std::move(points), std::move(spaces), model);
+             c->contact = std::make_unique<SoftContact>(require(mech, "mechanism", "Mechanism"), std::move(points), std::move(spaces), model);
              return c;
            }),
            py::arg("mechanism"), py::arg("points"), py::arg("half_spaces"), py::arg("model") = SoftContactModel{})
@@ -106,14 +109,20 @@ void init_sim(py::module_& m) {
   py::class_<PeriodicController<double>, Controller<double>, std::shared_ptr<PeriodicController<double>>>(
       m, "PeriodicController", "A digital controller: `inner` ticks every `period` seconds, zero-order hold.")
       .def(py::init([](double period, std::shared_ptr<Controller<double>> inner, int nv) {
-             return std::make_shared<PeriodicController<double>>(period, *inner, nv);
+             return std::make_shared<PeriodicController<double>>(period, require(inner, "inner", "Controller"), nv);
            }),
            py::arg("period"), py::arg("inner"), py::arg("nv"), py::keep_alive<1, 3>())
       .def_property_readonly("num_ticks", &PeriodicController<double>::num_ticks)
       .def_property_readonly("held_torque", &PeriodicController<double>::held_torque);
   py::class_<TimedController, Controller<double>, std::shared_ptr<TimedController>>(
       m, "TimedController", "Wraps a controller and records the wall time of each compute() (C++ clock).")
-      .def(py::init<std::shared_ptr<Controller<double>>, int>(), py::arg("inner"), py::arg("capacity") = 100000)
+      .def(py::init([](std::shared_ptr<Controller<double>> inner, int capacity) {
+             require(inner, "inner", "Controller");
+             if (capacity < 0 || capacity > 100'000'000)
+               throw py::value_error("capacity: expected 0..100000000 recorded calls, got " + std::to_string(capacity));
+             return std::make_shared<TimedController>(std::move(inner), capacity);
+           }),
+           py::arg("inner"), py::arg("capacity") = 100000)
       .def_property_readonly("durations", [](TimedController& c) {
         return Eigen::Map<const VecX<double>>(c.durations().data(), c.durations().size()).eval();
       }, "Seconds per compute() call (a copy).");

@@ -126,6 +126,8 @@ void init_viz(py::module_& m) {
   py::class_<MechanismVizPy>(m, "MechanismVisualizer",
       "A Mechanism's visuals in a Visualizer under prefix/<body>, moved by configurations.")
       .def(py::init([](MechanismPtr mech, std::shared_ptr<VizPy> vis, const std::string& prefix) {
+             require(mech, "mechanism", "Mechanism");
+             require(vis, "visualizer", "Visualizer");
              auto p = new MechanismVizPy{mech, vis, nullptr};
              p->mv = std::make_unique<viz::MechanismVisualizer>(*mech, vis->get(), prefix);
              return p;
@@ -138,7 +140,7 @@ void init_viz(py::module_& m) {
       .def("animation", [](MechanismVizPy& v, const py::handle& times, const py::array& qs, double fps) {
         const auto t = vector_arg(times, -1, "times");
         if (qs.ndim() != 2 || qs.shape(0) != t.size() || qs.shape(1) != v.mechanism->nq() ||
-            qs.dtype().num() != py::detail::npy_api::NPY_DOUBLE_)
+            qs.dtype().num() != py::detail::npy_api::NPY_DOUBLE_ || !qs.dtype().attr("isnative").cast<bool>())
           throw py::value_error("qs: expected a float64 array of shape (len(times), nq)");
         auto r = qs.unchecked<double, 2>();
         std::vector<Eigen::VectorXd> q(t.size(), Eigen::VectorXd(v.mechanism->nq()));

@@ -22,3 +22,5 @@ endif()
 if(TARGET robodyn_dynamics AND TARGET robodyn_model)
   robodyn_test(robodyn_viz_mechanism_tests SOURCES mechanism_visualizer_test.cc LIBS robodyn_viz)
 endif()
+# Hostile pages and clients: Origin/Host checks, flooding, descriptor exhaustion (issue #22).
+robodyn_test(robodyn_viz_hardening_tests SOURCES hardening_test.cc LIBS robodyn_viz)

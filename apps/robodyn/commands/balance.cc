@@ -7,6 +7,7 @@
 
 #include "apps/robodyn/balance_setup.h"
 #include "apps/robodyn/command_registry.h"
+#include "apps/robodyn/option_validators.h"
 #include "robodyn/common/error.h"
 
 namespace {
@@ -55,7 +56,7 @@ void setup(CLI::App& app) {
   static Options o;
   o.run.linger = -1.0;  // like `simulate --view`: keep serving until Ctrl-C
   auto* cmd = app.add_subcommand("balance", "Atlas balancing at 300 Hz, in-process or as two processes over LCM (--lcm)");
-  cmd->add_option("--duration", o.run.duration, "Simulated time [s]")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--duration", o.run.duration, "Simulated time [s]")->check(cli::duration_seconds());
   cmd->add_option("--lcm", o.run.lcm_url,
                   "Run the controller as a second process talking at this LCM URL (udpm:// only inside a "
                   "private network namespace; see docs/lcm.md)");
@@ -68,25 +69,28 @@ void setup(CLI::App& app) {
       ->check(CLI::Number);
   cmd->add_option("--push-time", o.run.push_time, "When the push starts [s]")->check(CLI::NonNegativeNumber);
   cmd->add_option("--push-duration", o.run.push_duration, "How long the push lasts [s]")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--rate", o.run.rate, "Controller rate [Hz]")->check(CLI::PositiveNumber);
-  cmd->add_option("--dt", o.run.dt, "RK4 step [s] (default: half a controller period)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--rate", o.run.rate, "Controller rate [Hz]")->check(cli::rate_hz(false));
+  cmd->add_option("--dt", o.run.dt, "RK4 step [s] (default: half a controller period)")->check(cli::finite_range(0.0, 1.0, "s"));
   cmd->add_option("--timeout-ms", o.run.timeout_ms, "With --lcm: wait this long per tick for the command, then hold the last one")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--urdf", o.run.urdf, "Atlas URDF (default: models/atlas/atlas.urdf)")->check(CLI::ExistingFile);
   cmd->add_option("--realtime", o.run.realtime, "Pace to this multiple of real time (default: 1 with the viewer, else as fast as possible)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(cli::realtime_factor());
   cmd->add_flag("--headless", o.headless, "No viewer");
   cmd->add_flag("--view", o.view, "Serve the browser viewer (the default unless --headless)");
   cmd->add_option("--cpu", o.run.cpu, "Pin to this CPU (with --lcm the controller process too; -1: no pinning)");
   cmd->add_option("--rt-priority", o.run.rt_priority, "Run at SCHED_FIFO real-time priority N (1-99; 0: normal), with --lcm the controller process too")
       ->check(CLI::Range(0, 99));
   cmd->add_option("--cycle-log", o.run.cycle_log, "Write every control-cycle time [µs] to this file, one a line");
-  cmd->add_option("--port", o.run.port, "Viewer port (default: first free from 7000; 0: any free port)");
+  cmd->add_option("--port", o.run.port, "Viewer port (default: first free from 7000; 0: any free port)")
+      ->check(cli::tcp_port(true));
   cmd->add_option("--linger", o.run.linger, "With the viewer: keep serving the run this many seconds afterwards (−1: until Ctrl-C)");
   cmd->add_flag("--json", o.json, "Print the summary as one JSON document");
   cmd->callback([cmd] {
     if (cmd->count("--lcm") && o.run.lcm_url.empty())
       throw Error("--lcm: an explicit URL is required (e.g. udpm://239.255.76.67:7667?ttl=0 inside a private network namespace)");
+    cli::require_step_budget("--rate period", 1.0 / o.run.rate, o.run.duration);
+    if (o.run.dt > 0) cli::require_step_budget("--dt", o.run.dt, o.run.duration);
     run(o);
   });
 }

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/robodyn/command_registry.h"
+#include "robodyn/common/bounded_file.h"
 #include "robodyn/common/error.h"
 #include "robodyn/dynamics/dynamics.h"
 #include "robodyn/dynamics/loop_constraints.h"
@@ -44,6 +45,22 @@ VecX<double> read_vector(const json& doc, const char* key, int expected, const s
   return x;
 }
 
+// The state file: a JSON object whose keys are among q, v, vdot, tau (a misspelt key would
+// otherwise silently leave its vector at zero).
+json read_state_document(const std::string& file) {
+  json doc;
+  try {
+    doc = json::parse(read_bounded_file(file, "state file", std::size_t{64} << 20));
+  } catch (const json::exception& e) {
+    throw Error(file + ": not valid JSON: " + e.what());
+  }
+  if (!doc.is_object()) throw Error(file + ": expected a JSON object with q, v, vdot, tau");
+  for (const auto& [key, value] : doc.items())
+    if (key != "q" && key != "v" && key != "vdot" && key != "tau")
+      throw Error(file + ": unknown key \"" + key + "\"; expected q, v, vdot, tau (lower case)");
+  return doc;
+}
+
 json matrix_json(const MatX<double>& M) {
   json rows = json::array();
   for (int i = 0; i < M.rows(); ++i) {
@@ -58,15 +75,7 @@ json vector_json(const VecX<double>& v) { return std::vector<double>(v.data(), v
 
 void run_dynamics(const DynamicsOptions& o) {
   const Mechanism m = mechanism_from_urdf(o.urdf, {.floating = o.floating});
-  std::ifstream in(o.state_file);
-  if (!in) throw Error(o.state_file + ": cannot open the state file");
-  json doc;
-  try {
-    doc = json::parse(in);
-  } catch (const json::exception& e) {
-    throw Error(o.state_file + ": not valid JSON: " + e.what());
-  }
-  if (!doc.is_object()) throw Error(o.state_file + ": expected a JSON object with q, v, vdot, tau");
+  const json doc = read_state_document(o.state_file);
   MechanismState<double> state(m);
   const VecX<double> zero_v = VecX<double>::Zero(m.nv());
   const VecX<double> q = read_vector(doc, "q", m.nq(), o.state_file, state.q());
@@ -113,6 +122,16 @@ void run_dynamics(const DynamicsOptions& o) {
   Mat6X<double> A_G;
   centroidal_momentum_matrix(state, A_G);
   const Vec3<double> com = center_of_mass(state);
+  // Huge but finite inputs can overflow to inf and NaN inside the algorithms: say so rather
+  // than print NaN.
+  const std::pair<const char*, bool> finite[] = {
+      {"mass matrix", result.mass_matrix.allFinite()}, {"dynamics bias", result.bias.allFinite()},
+      {"inverse dynamics", id.allFinite()},           {"forward dynamics", result.vdot.allFinite()},
+      {"centroidal momentum matrix", A_G.allFinite()}, {"centre of mass", com.allFinite()}};
+  for (const auto& [what, ok] : finite)
+    if (!ok)
+      throw Error(o.state_file + ": the " + what + " at this state is not finite (the inputs are too large: the " +
+                  "computation overflowed)");
   json out = {{"q_names", m.q_names()},
               {"v_names", m.v_names()},
               {"mass_matrix", matrix_json(result.mass_matrix)},

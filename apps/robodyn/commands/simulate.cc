@@ -11,12 +11,14 @@
 #include <optional>
 
 #include "apps/robodyn/command_registry.h"
+#include "apps/robodyn/exit_codes.h"
+#include "apps/robodyn/option_validators.h"
+#include "robodyn/common/interrupt.h"
 #include "robodyn/dynamics/momentum.h"
 #include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/sim/sim.h"
 #include "robodyn/viz/mechanism_visualizer.h"
 
-#include <csignal>
 #include <thread>
 
 namespace {
@@ -42,8 +44,6 @@ struct SimulateOptions {
   int port = -1;               // viewer port (−1: first free from 7000)
   double linger = -1.0;        // after the run, keep serving this long [s] (−1: until Ctrl-C)
 };
-
-volatile std::sig_atomic_t g_interrupted = 0;
 
 double energy(MechanismState<double>& s) { return kinetic_energy(s) + gravitational_potential_energy(s); }
 
@@ -126,6 +126,7 @@ void run_simulate(const SimulateOptions& o) {
     return true;
   };
   const auto result = simulate<double>(state, o.duration, controller, options);
+  if (writer) writer->finish();  // before the summary claims the file: a full disk throws here
   if (progress) std::cerr << "\r" << std::string(64, ' ') << "\r";
   const double rtf = result.wall_time > 0 ? result.final_time / result.wall_time : 0.0;
   const double drift = energy(state) - e0;
@@ -153,7 +154,7 @@ void run_simulate(const SimulateOptions& o) {
               << drift << " J, CoM height " << monitor.com_height_min() << " .. " << monitor.com_height_max()
               << " m (largest deviation " << monitor.com_max_deviation() << " m), max foot slip "
               << monitor.max_foot_slip() << " m\n  status " << simulation_status_name(result.status) << "\n";
-    if (writer) std::cout << "  recorded to " << o.record << "\n";
+    if (writer) std::cout << "  recorded " << writer->samples() << " samples to " << o.record << "\n";
   }
   if (robot && anim_t.size() >= 2) {
     robot->set_configuration(state);
@@ -162,14 +163,13 @@ void run_simulate(const SimulateOptions& o) {
     if (o.linger != 0.0) {
       (o.json ? std::cerr : std::cout) << "viewer: the run plays as an animation at " << vis->url()
                                        << (o.linger < 0 ? " (Ctrl-C to quit)" : "") << std::endl;
-      std::signal(SIGINT, [](int) { g_interrupted = 1; });
-      std::signal(SIGTERM, [](int) { g_interrupted = 1; });
       const auto start = std::chrono::steady_clock::now();
-      while (!g_interrupted && (o.linger < 0 || std::chrono::steady_clock::now() - start < std::chrono::duration<double>(o.linger)))
+      while (!interrupt_requested() && (o.linger < 0 || std::chrono::steady_clock::now() - start < std::chrono::duration<double>(o.linger)))
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
     vis->flush();
   }
+  if (result.status == SimulationStatus::interrupted) throw cli::ExitWith(cli::interrupted_exit_code());
   if (!result.ok()) throw Error(result.message);
 }
 
@@ -177,28 +177,34 @@ void setup_simulate(CLI::App& app) {
   static SimulateOptions o;
   auto* cmd = app.add_subcommand("simulate", "Simulate a robot with soft ground contact and an optional PD hold");
   cmd->add_option("urdf", o.urdf, "URDF file")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--duration", o.duration, "Simulated time [s]")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--dt", o.dt, "Step [s] (first trial step for dopri5)")->check(CLI::PositiveNumber);
+  cmd->add_option("--duration", o.duration, "Simulated time [s]")->check(cli::duration_seconds());
+  cmd->add_option("--dt", o.dt, "Step [s] (first trial step for dopri5)")->check(cli::positive_up_to(1.0, "s"));
   cmd->add_option("--integrator", o.integrator, "rk4, mk4 (Munthe-Kaas RK4), dopri5 (adaptive) or ros2 (stiff Rosenbrock)");
   cmd->add_option("--controller", o.controller, "none or pd-hold (nominal pose + gravity feed-forward)");
   cmd->add_option("--control-rate", o.control_rate, "Run the controller digitally at this rate [Hz] (0: continuous)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(cli::rate_hz(true));
   cmd->add_flag("--ground", o.ground, "Flat ground z = 0 with the model's zero-radius collision spheres (implies --floating)");
   cmd->add_flag("--floating", o.floating, "Attach the root link by a floating joint");
   cmd->add_option("--record", o.record, "Write the trajectory: FILE.csv (CSV) or any other name (JSON lines)");
-  cmd->add_option("--sample", o.sample, "Sampling interval of the record and the summary [s]")->check(CLI::PositiveNumber);
+  cmd->add_option("--sample", o.sample, "Sampling interval of the record and the summary [s]")->check(cli::positive_up_to(1e6, "s"));
   cmd->add_option("--realtime", o.realtime, "Pace to this multiple of real time (1 = real time; 0 = as fast as possible)")
       ->expected(0, 1)
-      ->default_str("0");
-  cmd->add_option("--abs-tol", o.abs_tol, "dopri5 absolute tolerance")->check(CLI::PositiveNumber);
-  cmd->add_option("--rel-tol", o.rel_tol, "dopri5 relative tolerance")->check(CLI::NonNegativeNumber);
+      ->default_str("0")
+      ->check(cli::realtime_factor());
+  cmd->add_option("--abs-tol", o.abs_tol, "dopri5 absolute tolerance")->check(cli::positive_up_to(1.0));
+  cmd->add_option("--rel-tol", o.rel_tol, "dopri5 relative tolerance")->check(cli::finite_range(0.0, 1.0));
   cmd->add_flag("--json", o.json, "Print the summary as one JSON document");
   cmd->add_flag("--view", o.view, "Show the run live in the browser viewer (prints its URL; paces to real time unless --realtime is given)");
-  cmd->add_option("--port", o.port, "Viewer port (default: first free from 7000; 0: any free port)");
-  cmd->add_option("--linger", o.linger, "With --view: keep serving the run's animation this many seconds afterwards (default: until Ctrl-C)");
+  cmd->add_option("--port", o.port, "Viewer port (default: first free from 7000; 0: any free port)")
+      ->check(cli::tcp_port(true));
+  cmd->add_option("--linger", o.linger, "With --view: keep serving the run's animation this many seconds afterwards (default: until Ctrl-C)")
+      ->check(cli::finite_range(-1.0, 1e7, "s"));
   cmd->callback([cmd] {
     if (cmd->count("--realtime") && o.realtime == 0.0) o.realtime = 1.0;
     if (o.view && !cmd->count("--realtime")) o.realtime = 1.0;
+    if (o.integrator != "dopri5") cli::require_step_budget("--dt", o.dt, o.duration);
+    if (o.control_rate > 0) cli::require_step_budget("--control-rate period", 1.0 / o.control_rate, o.duration);
+    cli::require_step_budget("--sample", o.sample, o.duration);
     run_simulate(o);
   });
 }

@@ -4,13 +4,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <iostream>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <thread>
 
 #include "apps/robodyn/command_registry.h"
+#include "apps/robodyn/option_validators.h"
+#include "robodyn/common/interrupt.h"
 #include "robodyn/dynamics/mechanism_state.h"
 #include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/sim/standing.h"
@@ -20,13 +21,13 @@ namespace {
 
 namespace viz = robodyn::viz;
 
-volatile std::sig_atomic_t g_stop = 0;
 
 struct ViewOptions {
   std::string urdf, host = "127.0.0.1";
   int port = -1;
   bool floating = false, json = false;
   double height = 0.85, duration = -1.0;
+  std::vector<std::string> allow_origin;
 };
 
 void run_view(const ViewOptions& o) {
@@ -38,6 +39,7 @@ void run_view(const ViewOptions& o) {
   std::mutex mutex;
   viz::VisualizerOptions vo;
   vo.host = o.host;
+  vo.allowed_origins = o.allow_origin;
   if (o.port >= 0) vo.port = o.port;
   viz::MechanismVisualizer* robot_ptr = nullptr;
   vo.on_control = [&](std::string_view name, double value) {  // called on the server thread
@@ -78,10 +80,8 @@ void run_view(const ViewOptions& o) {
     std::cout << m.name() << " (" << robot.visuals_shown() << " visuals): open " << vis.url()
               << "  (Ctrl-C to quit)" << std::endl;
   }
-  std::signal(SIGINT, [](int) { g_stop = 1; });
-  std::signal(SIGTERM, [](int) { g_stop = 1; });
   const auto start = std::chrono::steady_clock::now();
-  while (!g_stop && (o.duration < 0 || std::chrono::steady_clock::now() - start < std::chrono::duration<double>(o.duration)))
+  while (!robodyn::interrupt_requested() && (o.duration < 0 || std::chrono::steady_clock::now() - start < std::chrono::duration<double>(o.duration)))
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   std::lock_guard lock(mutex);
   robot_ptr = nullptr;
@@ -91,11 +91,15 @@ void setup_view(CLI::App& app) {
   static ViewOptions o;
   auto* cmd = app.add_subcommand("view", "Show a URDF model in the browser viewer, with joint sliders");
   cmd->add_option("urdf", o.urdf, "URDF file")->required();
-  cmd->add_option("--port", o.port, "Port (default: first free from 7000; 0: any free port)");
+  cmd->add_option("--port", o.port, "Port (default: first free from 7000; 0: any free port)")->check(cli::tcp_port(true));
   cmd->add_option("--host", o.host, "Interface to bind (default 127.0.0.1: this machine only)");
+  cmd->add_option("--allow-origin", o.allow_origin,
+                  "Also accept pages from this origin (scheme://host:port; repeatable; '*' = any). By default only "
+                  "this viewer's own page on 127.0.0.1/localhost/[::1] (or --host) may connect (docs/viz.md)");
   cmd->add_flag("--floating", o.floating, "Attach the root link by a floating joint");
-  cmd->add_option("--height", o.height, "Height of a floating root [m]");
-  cmd->add_option("--duration", o.duration, "Serve for this many seconds, then exit (default: until Ctrl-C)");
+  cmd->add_option("--height", o.height, "Height of a floating root [m]")->check(cli::finite_range(-1e3, 1e3, "m"));
+  cmd->add_option("--duration", o.duration, "Serve for this many seconds, then exit (default: until Ctrl-C)")
+      ->check(cli::duration_seconds());
   cmd->add_flag("--json", o.json, "Print the URL as one JSON document");
   cmd->callback([] { run_view(o); });
 }

@@ -2,6 +2,8 @@
 // link tree, resolves mesh files and materials, and lists everything else as warnings.
 #include "robodyn/model/urdf_parser.h"
 
+#include "robodyn/common/bounded_file.h"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -427,6 +429,13 @@ UrdfDocument parse_urdf_file(const std::string& path, const UrdfParseOptions& op
   if (fs::is_directory(path, ec)) {
     throw UrdfError(path + ": cannot read: is a directory; expected a URDF file", path, 0);
   }
+  // A device (/dev/zero), FIFO or huge file would be read without end: refuse it up front.
+  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
+    throw UrdfError(path + ": cannot read: not a regular file; expected a URDF file", path, 0);
+  if (const auto size = fs::file_size(path, ec); !ec && size > kMaxInputFileBytes)
+    throw UrdfError(path + ": cannot read: " + std::to_string(size) + " bytes exceeds the limit of " +
+                        std::to_string(kMaxInputFileBytes) + "; expected a URDF file",
+                    path, 0);
   std::ifstream file(path, std::ios::binary);
   if (!file) {
     throw UrdfError(path + ": cannot read: " + std::strerror(errno) + "; expected a readable URDF file", path, 0);

@@ -6,8 +6,12 @@
 // a tick was missed (RigidBodySim issue #60) and fails the run.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
+#include <string>
 
+#include "robodyn/common/error.h"
 #include "robodyn/dynamics/mechanism_state.h"
 
 namespace robodyn {
@@ -45,10 +49,19 @@ class PeriodicController : public Controller<T> {
  public:
   /// `inner` computes τ once per tick; period Δt [s] > 0.
   PeriodicController(double period, Controller<T>& inner, int nv)
-      : period_(period), inner_(&inner), held_(VecX<T>::Zero(nv)) {}
+      : period_(period), inner_(&inner), held_(VecX<T>::Zero(std::max(nv, 0))) {
+    if (!(period > 0.0) || !std::isfinite(period))
+      throw Error("PeriodicController: the period " + std::to_string(period) + " s is not a positive finite time");
+    if (nv < 0) throw Error("PeriodicController: nv = " + std::to_string(nv) + " is negative");
+  }
 
   double period() const override { return period_; }
   void tick(double t, MechanismState<T>& state) override {
+    // The inner controller writes state.nv() torques into held_: a controller made for another
+    // robot must be refused here, not overflow the buffer.
+    if (held_.size() != state.nv())
+      throw Error("PeriodicController: made for nv = " + std::to_string(held_.size()) + ", but the state has nv = " +
+                  std::to_string(state.nv()));
     held_.setZero();
     inner_->compute(t, state, held_);
     last_tick_ = t;

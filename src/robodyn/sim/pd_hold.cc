@@ -27,6 +27,10 @@ PdHoldController::PdHoldController(const Mechanism& mechanism, VecX<double> q_no
 }
 
 void PdHoldController::compute(double, MechanismState<double>& state, VecX<double>& tau) {
+  if (tau.size() != kp_.size() || state.nq() != q_nominal_.size())
+    throw Error("PdHoldController: made for nq = " + std::to_string(q_nominal_.size()) + ", nv = " +
+                std::to_string(kp_.size()) + "; called with nq = " + std::to_string(state.nq()) + " and " +
+                std::to_string(tau.size()) + " torques");
   const VecX<double>& q = state.q();
   const VecX<double>& v = state.v();
   for (std::size_t k = 0; k < q_index_.size(); ++k) {

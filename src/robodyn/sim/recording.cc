@@ -1,7 +1,9 @@
 // Trajectory files (recording.h): CSV and JSON-lines writer and reader.
 #include "robodyn/sim/recording.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -34,8 +36,8 @@ TrajectoryFormat trajectory_format_for(const std::string& path) {
 }
 
 TrajectoryWriter::TrajectoryWriter(const std::string& path, const Mechanism& m, int ns)
-    : out_(path), format_(trajectory_format_for(path)), nq_(m.nq()), nv_(m.nv()), ns_(ns) {
-  if (!out_) throw Error(path + ": cannot open the trajectory file for writing");
+    : path_(path), out_(path), format_(trajectory_format_for(path)), nq_(m.nq()), nv_(m.nv()), ns_(ns) {
+  if (!out_) throw Error(path + ": cannot open the trajectory file for writing: " + std::strerror(errno));
   if (format_ == TrajectoryFormat::csv) {
     out_ << "t";
     for (const auto& n : m.q_names()) out_ << ",q:" << n;
@@ -62,12 +64,29 @@ void TrajectoryWriter::write(double t, const VecX<double>& q, const VecX<double>
   } else {
     out_ << json{{"t", t}, {"q", to_vector(q)}, {"v", to_vector(v)}, {"s", to_vector(s)}}.dump() << "\n";
   }
+  check("write");
+  ++samples_;
+}
+
+void TrajectoryWriter::check(const char* what) {
+  if (out_) return;
+  throw Error(path_ + ": the trajectory " + what + " failed (" + std::strerror(errno) + "); the file is partial: " +
+              std::to_string(samples_) + " samples before the failure at most");
+}
+
+void TrajectoryWriter::finish() {
+  if (!out_.is_open()) return;
+  out_.flush();
+  check("flush");
+  out_.close();
+  check("close");
 }
 
 void write_trajectory(const std::string& path, const Mechanism& m, const Trajectory<double>& traj) {
   const int ns = traj.size() ? static_cast<int>(traj.s[0].size()) : 0;
   TrajectoryWriter writer(path, m, ns);
   for (int i = 0; i < traj.size(); ++i) writer.write(traj.t[i], traj.q[i], traj.v[i], traj.s[i]);
+  writer.finish();
 }
 
 namespace {

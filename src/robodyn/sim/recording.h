@@ -19,14 +19,24 @@ namespace robodyn {
 enum class TrajectoryFormat { csv, json_lines };
 TrajectoryFormat trajectory_format_for(const std::string& path);
 
-/// Streams samples to a file; robodyn::Error if the file cannot be written.
+/// Streams samples to a file. Every failure — the file cannot be opened, a write or the final
+/// flush fails (a full disk) — throws robodyn::Error naming the file as incomplete, so a
+/// recording is either whole or reported as partial, never silently truncated. Samples are
+/// whole lines: a run stopped by a signal (robodyn/common/interrupt.h) ends after its last
+/// complete sample once finish() is called.
 class TrajectoryWriter {
  public:
   TrajectoryWriter(const std::string& path, const Mechanism& mechanism, int ns);
   void write(double t, const VecX<double>& q, const VecX<double>& v, const VecX<double>& s);
+  /// Flushes and closes the file; throws if anything written did not reach it.
+  void finish();
   TrajectoryFormat format() const { return format_; }
+  long samples() const { return samples_; }
 
  private:
+  void check(const char* what);
+  std::string path_;
+  long samples_ = 0;
   std::ofstream out_;
   TrajectoryFormat format_;
   int nq_, nv_, ns_;

@@ -9,6 +9,8 @@
 #include <type_traits>
 
 #include "robodyn/common/error.h"
+#include "robodyn/common/interrupt.h"
+#include "robodyn/common/option_checks.h"
 #include "robodyn/sim/rosenbrock.h"
 
 namespace robodyn {
@@ -21,11 +23,26 @@ const char* simulation_status_name(SimulationStatus status) {
     case SimulationStatus::step_failure: return "step_failure";
     case SimulationStatus::stopped_by_callback: return "stopped_by_callback";
     case SimulationStatus::stopped_by_event: return "stopped_by_event";
+    case SimulationStatus::interrupted: return "interrupted";
   }
   return "?";
 }
 
 namespace {
+
+// Refuses runs that could not finish: more fixed steps, controller ticks or samples than
+// OptionLimits::max_steps (a step of 1e-300 s, a rate of 1e12 Hz).
+template <typename T>
+void check_run_budget(const SimulationOptions<T>& options, double final_time, bool adaptive, double period) {
+  if (!std::isfinite(final_time) || final_time < 0)
+    throw Error("simulate: the duration " + std::to_string(final_time) + " s is not a finite non-negative time");
+  std::string error;
+  if (!adaptive) error = check_step_count("the step", options.integrator_options.dt, final_time);
+  if (error.empty() && period > 0) error = check_step_count("the controller period", period, final_time);
+  if (error.empty() && options.record && options.sample_interval > 0)
+    error = check_step_count("the sample interval", options.sample_interval, final_time);
+  if (!error.empty()) throw Error("simulate: " + error);
+}
 
 // The first coordinate of x that is non-finite or a velocity above max_speed, or −1.
 template <typename T>
@@ -94,6 +111,7 @@ SimulationResult<T> simulate(MechanismState<T>& state, double final_time, Contro
   double sample = options.sample_interval;
   const bool adaptive = options.integrator == IntegratorKind::dormand_prince ||
                         (options.integrator == IntegratorKind::rosenbrock2 && options.integrator_options.rosenbrock_adaptive);
+  check_run_budget(options, final_time, adaptive, controller ? controller->period() : 0.0);
   if (sample > 0 && !adaptive) {
     const double dt = options.integrator_options.dt;
     sample = std::max(1.0, std::round(sample / dt)) * dt;
@@ -207,6 +225,11 @@ SimulationResult<T> simulate(MechanismState<T>& state, double final_time, Contro
   if (period > 0 && final_time > eps) tick(0.0);
   const bool may_renormalize = options.renormalize_quaternions && options.integrator != IntegratorKind::munthe_kaas4;
   while (!stopped && t < final_time - eps) {
+    if (options.honour_interrupts && interrupt_requested()) {
+      out.status = SimulationStatus::interrupted;
+      out.message = "interrupted at t = " + std::to_string(t) + " s (the state and samples up to there are kept)";
+      break;
+    }
     double target = final_time;
     if (period > 0) target = std::min(target, next_tick * period);
     if (sample > 0 && !dense) target = std::min(target, next_sample * sample);

@@ -34,7 +34,8 @@ enum class SimulationStatus {
   controller_failure,
   step_failure,
   stopped_by_callback,
-  stopped_by_event  ///< a StopCondition fired (the message names it and its time)
+  stopped_by_event,  ///< a StopCondition fired (the message names it and its time)
+  interrupted        ///< SIGINT/SIGTERM (robodyn/common/interrupt.h) ended the run at a step boundary
 };
 const char* simulation_status_name(SimulationStatus status);
 
@@ -69,6 +70,9 @@ struct SimulationOptions {
   /// Checked after every accepted step; the earliest crossing ends the run.
   std::vector<StopCondition<T>> stop_conditions;
   double event_time_tolerance = 1e-9;  ///< width of the final bracket around a crossing [s]
+  /// Stop at the next step boundary once SIGINT/SIGTERM arrived (robodyn/common/interrupt.h):
+  /// the run ends with status `interrupted` and everything sampled so far.
+  bool honour_interrupts = true;
 };
 
 template <typename T>

@@ -34,6 +34,8 @@ Visualizer::Visualizer(VisualizerOptions options) : options_(std::move(options))
   so.port = options_.port;
   so.max_inbound_frame = options_.max_inbound_frame;
   so.max_queued_bytes = options_.max_queued_bytes;
+  so.max_inbound_messages_per_second = options_.max_inbound_messages_per_second;
+  so.allowed_origins = options_.allowed_origins;
   WebServerHandlers h;
   h.replay = [this](std::uint64_t session) {
     {
@@ -65,6 +67,8 @@ std::string Visualizer::url() const {
   return "http://" + host + ":" + std::to_string(server_->port()) + "/";
 }
 int Visualizer::port() const { return server_->port(); }
+std::uint64_t Visualizer::refused_requests() const { return server_->refused_requests(); }
+std::uint64_t Visualizer::dropped_messages() const { return server_->dropped_messages(); }
 
 void Visualizer::log(LogLevel level, std::string_view text) const { options_.log(level, text); }
 

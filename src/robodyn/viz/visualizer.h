@@ -45,7 +45,12 @@ struct VisualizerOptions {
   std::size_t max_inbound_frame = 32u << 20;
   /// A browser further behind than this many bytes is disconnected (it gets the whole scene
   /// again when it reconnects); nothing is ever dropped from a live connection.
-  std::size_t max_queued_bytes = 1u << 30;
+  std::size_t max_queued_bytes = 128u << 20;
+  /// Frames a browser may send per second (the rest are dropped and counted).
+  std::size_t max_inbound_messages_per_second = 500;
+  /// Web origins allowed besides this viewer's own page ("scheme://host:port"; "*" = any):
+  /// for deliberate remote use only (origin_policy.h says why).
+  std::vector<std::string> allowed_origins;
   /// Diagnostics (connections, bad frames). Default: one line on stderr per message.
   LogFunction log;
   /// Called on the server thread when a browser moves a slider (its new, clamped value) or
@@ -70,6 +75,9 @@ class Visualizer {
   /// "http://HOST:PORT/" — open it in a browser.
   std::string url() const;
   int port() const;
+  /// Requests refused for their Host/Origin, and browser frames dropped by the rate limit.
+  std::uint64_t refused_requests() const;
+  std::uint64_t dropped_messages() const;
 
   // ---- scene tree -----------------------------------------------------------------------
   /// Places a three.js JSON object (geometry.h builds them) at `path/<object>`.

@@ -8,6 +8,8 @@
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
+#include <algorithm>
+#include <atomic>
 #include <condition_variable>
 #include <deque>
 #include <map>
@@ -15,6 +17,7 @@
 #include <thread>
 
 #include "robodyn/common/error.h"
+#include "robodyn/viz/origin_policy.h"
 
 namespace robodyn::viz {
 
@@ -38,6 +41,13 @@ struct WebServer::Impl {
   net::io_context ioc{1};
   tcp::acceptor acceptor{ioc};
   int port = 0;
+  OriginPolicy origins;
+  std::atomic<std::uint64_t> refused{0}, dropped{0};
+  // Accept errors (EMFILE when out of descriptors) are retried after a growing pause instead
+  // of at once, and logged once per burst, so they cost neither CPU nor log space.
+  net::steady_timer accept_retry{ioc};
+  std::chrono::milliseconds accept_backoff{0};
+  std::uint64_t accept_failures = 0;
 
   mutable std::mutex mutex;
   std::condition_variable cv;
@@ -60,6 +70,8 @@ struct WsSession : std::enable_shared_from_this<WsSession> {
   beast::flat_buffer buffer;
   std::uint64_t id = 0;
   std::string peer;
+  std::chrono::steady_clock::time_point window_start{};  // inbound rate limit (server thread)
+  std::size_t window_count = 0, window_dropped = 0;
   // guarded
   std::deque<Message> pending;  // front is being written while `writing`
   std::size_t queued_bytes = 0;
@@ -163,6 +175,10 @@ struct WsSession : std::enable_shared_from_this<WsSession> {
       return fail("read", ec, /*quiet=*/true);
     }
     if (ec) return fail("read", ec);
+    if (!within_rate_limit()) {
+      buffer.consume(buffer.size());
+      return do_read();
+    }
     const std::string payload = beast::buffers_to_string(buffer.data());
     buffer.consume(buffer.size());
     if (server.handlers.message) {
@@ -173,6 +189,26 @@ struct WsSession : std::enable_shared_from_this<WsSession> {
       }
     }
     do_read();
+  }
+
+  // At most max_inbound_messages_per_second frames per one-second window are handled; the
+  // drops of a window are logged once when it ends.
+  bool within_rate_limit() {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - window_start >= std::chrono::seconds(1)) {
+      if (window_dropped > 0)
+        server.log(LogLevel::warning, "viz: browser " + std::to_string(id) + " sent " +
+                                          std::to_string(window_count) + " frames in one second; dropped " +
+                                          std::to_string(window_dropped) + " over the limit of " +
+                                          std::to_string(server.options.max_inbound_messages_per_second));
+      window_start = now;
+      window_count = window_dropped = 0;
+    }
+    ++window_count;
+    if (window_count <= server.options.max_inbound_messages_per_second) return true;
+    ++window_dropped;
+    ++server.dropped;
+    return false;
   }
 
   void fail(const char* what, beast::error_code ec, bool quiet = false) {
@@ -257,6 +293,7 @@ struct HttpSession : std::enable_shared_from_this<HttpSession> {
       return respond(r, 11, false);
     }
     auto req = parser->release();
+    if (!request_allowed(req)) return;
     if (websocket::is_upgrade(req)) {
       stream.expires_never();
       std::make_shared<WsSession>(server, std::move(stream))->run(std::move(req));
@@ -275,6 +312,22 @@ struct HttpSession : std::enable_shared_from_this<HttpSession> {
     }
     if (req.method() == http::verb::head) reply.body.clear();
     respond(reply, req.version(), req.keep_alive());
+  }
+
+  // Refuses (403) a request whose Host or Origin names another site: a page the user opened
+  // elsewhere must not read the scene or drive the controls (origin_policy.h).
+  bool request_allowed(const http::request<http::string_body>& req) {
+    const auto host = req[http::field::host];
+    const auto origin = req[http::field::origin];
+    const bool host_ok = server.origins.host_allowed(std::string_view(host.data(), host.size()));
+    const bool origin_ok = server.origins.origin_allowed(std::string_view(origin.data(), origin.size()));
+    if (host_ok && origin_ok) return true;
+    ++server.refused;
+    const std::string what = !host_ok ? "Host '" + std::string(host) + "'" : "Origin '" + std::string(origin) + "'";
+    server.log(LogLevel::warning, "viz: refused a request with " + what + " (not this server; see --allow-origin)");
+    respond({403, "text/plain; charset=utf-8", "forbidden: " + what + " is not allowed (see --allow-origin)\n", {}},
+            req.version(), false);
+    return false;
   }
 
   void respond(const HttpReply& reply, unsigned version, bool keep_alive) {
@@ -310,9 +363,18 @@ void WebServer::Impl::do_accept() {
       socket.set_option(tcp::no_delay(true), ignore);
       socket.set_option(net::socket_base::keep_alive(true), ignore);
       std::make_shared<HttpSession>(*this, std::move(socket))->do_read();
+      if (accept_failures > 0)
+        log(LogLevel::info, "viz: accepting again after " + std::to_string(accept_failures) + " failed attempts");
+      accept_backoff = std::chrono::milliseconds(0);
+      accept_failures = 0;
+      return do_accept();
     }
-    else log(LogLevel::warning, "viz: accept failed: " + ec.message());
-    do_accept();
+    if (accept_failures++ == 0) log(LogLevel::warning, "viz: accept failed: " + ec.message() + "; retrying with backoff");
+    accept_backoff = std::clamp(accept_backoff * 2, std::chrono::milliseconds(10), std::chrono::milliseconds(1000));
+    accept_retry.expires_after(accept_backoff);
+    accept_retry.async_wait([this](beast::error_code wait_ec) {
+      if (!wait_ec) do_accept();
+    });
   });
 }
 
@@ -347,6 +409,7 @@ WebServer::WebServer(const WebServerOptions& options, WebServerHandlers handlers
     if (!bound) throw Error("Visualizer: no free port in 7000..7999 on " + host + ": " + ec.message());
   }
   impl_->port = impl_->acceptor.local_endpoint().port();
+  impl_->origins = OriginPolicy{options.host, options.allowed_origins};
   impl_->do_accept();
   impl_->thread = std::thread([impl = impl_.get()] {
     for (;;) {
@@ -364,6 +427,7 @@ WebServer::~WebServer() {
   net::post(impl_->ioc, [impl = impl_.get()] {
     boost::system::error_code ignore;
     impl->acceptor.close(ignore);
+    impl->accept_retry.cancel();
     std::vector<std::shared_ptr<WsSession>> open;
     {
       std::lock_guard lock(impl->mutex);
@@ -378,6 +442,8 @@ WebServer::~WebServer() {
 }
 
 int WebServer::port() const { return impl_->port; }
+std::uint64_t WebServer::refused_requests() const { return impl_->refused.load(); }
+std::uint64_t WebServer::dropped_messages() const { return impl_->dropped.load(); }
 
 void WebServer::broadcast(const Message& m, const std::function<void()>& update) {
   std::lock_guard lock(impl_->mutex);

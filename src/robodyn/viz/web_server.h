@@ -34,7 +34,12 @@ struct WebServerOptions {
   std::string host = "127.0.0.1";
   std::optional<int> port;                    // nullopt: first free in [7000, 8000); 0: ephemeral
   std::size_t max_inbound_frame = 16u << 20;  // bytes; larger frames close the connection
-  std::size_t max_queued_bytes = 1u << 30;    // per browser; further behind → disconnected
+  std::size_t max_queued_bytes = 128u << 20;  // per browser; further behind → disconnected
+  // Frames a browser may send per second; the rest of that second's frames are dropped and
+  // counted (a page flooding slider messages cannot make the server grow or spin).
+  std::size_t max_inbound_messages_per_second = 500;
+  // Origins allowed besides this server itself (--allow-origin; "*" = any): see origin_policy.h.
+  std::vector<std::string> allowed_origins;
   // A browser silent this long (no pong to our pings) is disconnected; 0 disables it. Off by
   // default: a browser busy parsing a large replay stops reading and cannot answer pings,
   // and stalls are caught by max_queued_bytes instead.
@@ -75,6 +80,10 @@ class WebServer {
   bool wait_for_sessions(std::size_t count, std::chrono::milliseconds timeout);
   /// Closes one browser's connection (tests use it to simulate a lost browser).
   void close_session(std::uint64_t session);
+  /// Requests refused for their Host or Origin header, and browser frames dropped by the rate
+  /// limit, since the server started.
+  std::uint64_t refused_requests() const;
+  std::uint64_t dropped_messages() const;
 
   struct Impl;
 

@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# Issue #22's command-line reproducers: absurd options, unbounded inputs, lost recordings and
+# signals. Each check runs the command as a user would and asserts the exit code, a one-line
+# message naming the problem, and — for recordings — that no data was lost.
+set -uo pipefail
+robodyn=$1
+models=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+atlas=$models/atlas/atlas.urdf
+acrobot=$models/rbd_test_urdf/Acrobot.urdf
+
+# expect CODE PATTERN -- command...: the exit code, and the pattern on stderr, within 20 s.
+expect() {
+  local code=$1 pattern=$2
+  shift 3
+  timeout 20 "$@" >"$tmp/out" 2>"$tmp/err"
+  local got=$?
+  [[ $got == 124 ]] && fail "hung (20 s): $*"
+  [[ $got == "$code" ]] || fail "exit $got (expected $code): $* — $(head -c 300 "$tmp/err")"
+  grep -qE -- "$pattern" "$tmp/err" || fail "message '$pattern' missing: $* — $(head -c 300 "$tmp/err")"
+}
+
+# Options: NaN, negatives, absurd magnitudes are usage errors (exit 2), never a hang.
+expect 2 "not a finite number" -- "$robodyn" simulate "$atlas" --ground --control-rate nan
+expect 2 "not a pacing factor" -- "$robodyn" simulate "$atlas" --ground --realtime -1
+expect 2 "not a pacing factor" -- "$robodyn" simulate "$atlas" --ground --realtime 1e-9
+expect 2 "not a port" -- "$robodyn" simulate "$atlas" --ground --view --port -5
+expect 2 "would take 1e\+300 steps" -- "$robodyn" simulate "$atlas" --ground --dt 1e-300
+expect 2 "Hz is out of range" -- "$robodyn" simulate "$atlas" --ground --control-rate 1e12
+expect 2 "Hz is out of range" -- "$robodyn" balance --headless --duration 1 --rate 1e9
+expect 2 "not a finite number" -- "$robodyn" balance --headless --push inf
+expect 2 "not a finite number" -- "$robodyn" view "$acrobot" --height nan
+expect 2 "usage error" -- "$robodyn" simulate "$atlas" --no-such-option
+# --json: the error is also a JSON document on stdout.
+expect 2 "not a finite number" -- "$robodyn" simulate "$atlas" --ground --dt nan --json
+node -e "const d=JSON.parse(require('fs').readFileSync(0,'utf8')); process.exit(d.status==='error' && d.exit_code===2 ? 0 : 1)" \
+  <"$tmp/out" || fail "--json error document: $(cat "$tmp/out")"
+
+# Unbounded inputs: a device is not a model file, a state file must say what it means.
+expect 1 "not a regular file" -- "$robodyn" info /dev/zero
+echo '{"Q": [0.3, -0.4]}' >"$tmp/misspelt.json"
+expect 1 'unknown key "Q"' -- "$robodyn" dynamics "$acrobot" --state "$tmp/misspelt.json"
+expect 1 "not a regular file" -- "$robodyn" dynamics "$acrobot" --state /dev/zero
+echo '{"q": [1e300, 1e300], "v": [1e300, 1e300]}' >"$tmp/huge.json"
+expect 1 "not finite" -- "$robodyn" dynamics "$acrobot" --state "$tmp/huge.json" --json
+grep -q nan "$tmp/out" && fail "huge inputs printed nan"
+
+# Recordings: a full disk is an error naming the file as partial, not "recorded to".
+expect 1 "partial" -- "$robodyn" simulate "$atlas" --ground --controller pd-hold --duration 2 --record /dev/full
+grep -q "recorded" "$tmp/out" && fail "/dev/full reported as recorded"
+
+# SIGTERM mid-run: honoured within a step, the summary printed, the CSV complete to its last line.
+"$robodyn" simulate "$atlas" --ground --controller pd-hold --duration 60 --realtime 1 --sample 0.01 \
+  --record "$tmp/run.csv" --json >"$tmp/sig.json" 2>"$tmp/sig.err" &
+pid=$!
+sleep 2
+kill -TERM $pid
+start=$(date +%s%N)
+wait $pid
+code=$?
+elapsed_ms=$((($(date +%s%N) - start) / 1000000))
+[[ $code == 143 ]] || fail "SIGTERM: exit $code, expected 143 — $(head -c 300 "$tmp/sig.err")"
+((elapsed_ms < 3000)) || fail "SIGTERM took ${elapsed_ms} ms to be honoured"
+node -e "
+const fs = require('fs');
+const d = JSON.parse(fs.readFileSync('$tmp/sig.json', 'utf8'));
+const lines = fs.readFileSync('$tmp/run.csv', 'utf8').split('\n');
+if (lines[lines.length - 1] !== '') { console.error('last line not terminated'); process.exit(1); }
+const header = lines[0].split(',').length, body = lines.slice(1, -1);
+if (body.some(l => l.split(',').length !== header)) { console.error('a line has the wrong field count'); process.exit(1); }
+const last_t = Number(body[body.length - 1].split(',')[0]);
+if (d.status !== 'interrupted') { console.error('status ' + d.status); process.exit(1); }
+if (!(d.final_time > 0.5) || Math.abs(last_t - d.final_time) > 0.0101) {
+  console.error('samples lost: last sample ' + last_t + ' s, final time ' + d.final_time + ' s'); process.exit(1); }
+" || fail "SIGTERM recording"
+echo "hardening_test: all checks passed"
