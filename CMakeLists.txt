@@ -13,9 +13,15 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(ROBODYN_NATIVE "Compile with -march=native" OFF)
+# The sanitizer build (tools/sanitize, run by CI): AddressSanitizer + UndefinedBehaviorSanitizer
+# on every target, undefined behaviour fatal.
+option(ROBODYN_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# libFuzzer targets (clang only; tools/fuzz configures build-fuzz/ with them and runs them).
+option(ROBODYN_FUZZERS "Build the libFuzzer targets in tests/fuzz" OFF)
 option(ROBODYN_BUILD_TESTS "Build the tests" ON)
 option(ROBODYN_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(ROBODYN_BUILD_EXAMPLES "Build the examples" ON)
+option(ROBODYN_BUILD_PYTHON "Build the Python package (needs pybind11-dev, python3-dev, numpy)" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -29,6 +35,13 @@ endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
 if(ROBODYN_NATIVE)
   add_compile_options(-march=native)
+endif()
+if(ROBODYN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(ROBODYN_FUZZERS)
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -50,6 +63,9 @@ if(ROBODYN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+if(ROBODYN_FUZZERS)
+  add_subdirectory(tests/fuzz)
+endif()
 if(ROBODYN_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
@@ -59,6 +75,6 @@ endif()
 
 # Python bindings (issue 9): built only when pybind11, Python and numpy are found (python/
 # checks); nothing in the C++ build depends on them.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt)
+if(ROBODYN_BUILD_PYTHON AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt)
   add_subdirectory(python)
 endif()

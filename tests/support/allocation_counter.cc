@@ -1,7 +1,19 @@
 // Interposes the C allocation functions for the test executable. libstdc++'s operator new
 // and Eigen's aligned allocator both end in malloc/posix_memalign, so counting here sees
 // every heap allocation. The real work is forwarded to glibc's __libc_* entry points.
+//
+// Under AddressSanitizer (the sanitizer build, ROBODYN_SANITIZE) ASan owns malloc, so the
+// counter listens to its allocation hook instead of interposing: the zero-allocation tests
+// keep asserting the same thing there.
 #include "allocation_counter.h"
+
+#if defined(__SANITIZE_ADDRESS__)
+#define ROBODYN_COUNT_WITH_ASAN_HOOKS 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ROBODYN_COUNT_WITH_ASAN_HOOKS 1
+#endif
+#endif
 
 #include <cerrno>
 #include <cstdlib>
@@ -25,6 +37,16 @@ inline void note() {
 }
 }  // namespace
 
+#if defined(ROBODYN_COUNT_WITH_ASAN_HOOKS)
+#include <sanitizer/allocator_interface.h>
+
+namespace {
+void on_malloc(const volatile void*, std::size_t) { note(); }
+void on_free(const volatile void*) {}
+// Installed before main (a static initializer), so every test sees it.
+[[maybe_unused]] const int hooks_installed = __sanitizer_install_malloc_and_free_hooks(on_malloc, on_free);
+}  // namespace
+#else
 extern "C" {
 void* malloc(std::size_t n) {
   note();
@@ -55,6 +77,7 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t n) {
   return 0;
 }
 }
+#endif
 
 namespace robodyn::testing {
 

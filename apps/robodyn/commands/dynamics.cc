@@ -10,12 +10,12 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/robodyn/command_registry.h"
-#include "robodyn/common/bounded_file.h"
 #include "robodyn/common/error.h"
 #include "robodyn/dynamics/dynamics.h"
 #include "robodyn/dynamics/loop_constraints.h"
 #include "robodyn/model/joint_kinematics.h"
 #include "robodyn/model/urdf_mechanism.h"
+#include "robodyn/sim/state_file.h"
 
 namespace {
 
@@ -26,40 +26,6 @@ struct DynamicsOptions {
   std::string urdf, state_file;
   bool floating = false, json = false, close_loops = false, no_baumgarte = false;
 };
-
-VecX<double> read_vector(const json& doc, const char* key, int expected, const std::string& file,
-                         const VecX<double>& fallback) {
-  if (!doc.contains(key)) return fallback;
-  const json& a = doc.at(key);
-  if (!a.is_array()) throw Error(file + ": \"" + key + "\" must be an array of numbers");
-  if (static_cast<int>(a.size()) != expected)
-    throw Error(file + ": \"" + key + "\" has " + std::to_string(a.size()) + " entries; expected " +
-                std::to_string(expected));
-  VecX<double> x(expected);
-  for (int i = 0; i < expected; ++i) {
-    if (!a[i].is_number())
-      throw Error(file + ": \"" + key + "\"[" + std::to_string(i) + "] is not a number (NaN and infinity are not JSON numbers)");
-    x[i] = a[i].get<double>();
-    if (!std::isfinite(x[i])) throw Error(file + ": \"" + key + "\"[" + std::to_string(i) + "] is not finite");
-  }
-  return x;
-}
-
-// The state file: a JSON object whose keys are among q, v, vdot, tau (a misspelt key would
-// otherwise silently leave its vector at zero).
-json read_state_document(const std::string& file) {
-  json doc;
-  try {
-    doc = json::parse(read_bounded_file(file, "state file", std::size_t{64} << 20));
-  } catch (const json::exception& e) {
-    throw Error(file + ": not valid JSON: " + e.what());
-  }
-  if (!doc.is_object()) throw Error(file + ": expected a JSON object with q, v, vdot, tau");
-  for (const auto& [key, value] : doc.items())
-    if (key != "q" && key != "v" && key != "vdot" && key != "tau")
-      throw Error(file + ": unknown key \"" + key + "\"; expected q, v, vdot, tau (lower case)");
-  return doc;
-}
 
 json matrix_json(const MatX<double>& M) {
   json rows = json::array();
@@ -75,14 +41,9 @@ json vector_json(const VecX<double>& v) { return std::vector<double>(v.data(), v
 
 void run_dynamics(const DynamicsOptions& o) {
   const Mechanism m = mechanism_from_urdf(o.urdf, {.floating = o.floating});
-  const json doc = read_state_document(o.state_file);
+  const StateFileContents input = read_state_file(o.state_file, m);
   MechanismState<double> state(m);
-  const VecX<double> zero_v = VecX<double>::Zero(m.nv());
-  const VecX<double> q = read_vector(doc, "q", m.nq(), o.state_file, state.q());
-  for (const Joint& j : m.joints())
-    if (!is_configuration_normalized(j, q.data() + j.q_index, 1e-9))
-      throw Error(o.state_file + ": the quaternion of joint '" + j.name + "' (q[" +
-                  std::to_string(j.q_index) + "..]) is not normalized; expected a unit quaternion");
+  const VecX<double>& q = input.q;
   state.set_q(q);
   json closure = nullptr;
   if (o.close_loops && !m.loop_joints().empty()) {
@@ -92,9 +53,9 @@ void run_dynamics(const DynamicsOptions& o) {
                   ", worst loop joint '" + r.worst_loop_joint + "')");
     closure = {{"residual", r.residual}, {"iterations", r.iterations}, {"q", vector_json(state.q())}};
   }
-  state.set_v(read_vector(doc, "v", m.nv(), o.state_file, zero_v));
-  const VecX<double> vdot = read_vector(doc, "vdot", m.nv(), o.state_file, zero_v);
-  const VecX<double> tau = read_vector(doc, "tau", m.nv(), o.state_file, zero_v);
+  state.set_v(input.v);
+  const VecX<double>& vdot = input.vdot;
+  const VecX<double>& tau = input.tau;
   DynamicsResult<double> result(m);
   mass_matrix_and_bias(state, result);
   VecX<double> id(m.nv());
