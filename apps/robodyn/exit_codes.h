@@ -3,6 +3,7 @@
 
 #include <csignal>
 #include <exception>
+#include <string>
 
 #include "robodyn/common/interrupt.h"
 
@@ -30,5 +31,9 @@ class ExitWith : public std::exception {
  private:
   int code_;
 };
+
+/// For a command that has already printed its summary (possibly the --json document, which
+/// must stay the only document on stdout): the error line on stderr, then exit 1.
+[[noreturn]] void fail_after_output(const std::string& message);
 
 }  // namespace robodyn::cli

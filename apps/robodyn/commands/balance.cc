@@ -7,6 +7,7 @@
 
 #include "apps/robodyn/balance_setup.h"
 #include "apps/robodyn/command_registry.h"
+#include "apps/robodyn/exit_codes.h"
 #include "apps/robodyn/option_validators.h"
 #include "robodyn/common/error.h"
 
@@ -47,9 +48,10 @@ void run(const Options& opt) {
   const nlohmann::json doc = cli::run_balance(o);
   if (opt.json) std::cout << doc.dump(2) << "\n";
   else print_text(doc);
-  if (doc["status"] != "completed") throw Error("balance: " + doc["message"].get<std::string>());
+  if (doc["status"] == "interrupted") throw cli::ExitWith(cli::interrupted_exit_code());
+  if (doc["status"] != "completed") cli::fail_after_output("balance: " + doc["message"].get<std::string>());
   if (doc.contains("controller_exit_code") && doc["controller_exit_code"] != 0)
-    throw Error("balance: the controller process exited with code " + doc["controller_exit_code"].dump());
+    cli::fail_after_output("balance: the controller process exited with code " + doc["controller_exit_code"].dump());
 }
 
 void setup(CLI::App& app) {

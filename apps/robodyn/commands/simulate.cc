@@ -170,7 +170,7 @@ void run_simulate(const SimulateOptions& o) {
     vis->flush();
   }
   if (result.status == SimulationStatus::interrupted) throw cli::ExitWith(cli::interrupted_exit_code());
-  if (!result.ok()) throw Error(result.message);
+  if (!result.ok()) cli::fail_after_output(result.message);
 }
 
 void setup_simulate(CLI::App& app) {
