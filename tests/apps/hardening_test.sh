@@ -27,7 +27,7 @@ expect 2 "not a finite number" -- "$robodyn" simulate "$atlas" --ground --contro
 expect 2 "not a pacing factor" -- "$robodyn" simulate "$atlas" --ground --realtime -1
 expect 2 "not a pacing factor" -- "$robodyn" simulate "$atlas" --ground --realtime 1e-9
 expect 2 "not a port" -- "$robodyn" simulate "$atlas" --ground --view --port -5
-expect 2 "would take 1e\+300 steps" -- "$robodyn" simulate "$atlas" --ground --dt 1e-300
+expect 2 "--dt 1e-300 s would take 1e\+301 steps" -- "$robodyn" simulate "$atlas" --ground --dt 1e-300
 expect 2 "Hz is out of range" -- "$robodyn" simulate "$atlas" --ground --control-rate 1e12
 expect 2 "Hz is out of range" -- "$robodyn" balance --headless --duration 1 --rate 1e9
 expect 2 "not a finite number" -- "$robodyn" balance --headless --push inf

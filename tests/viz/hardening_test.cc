@@ -6,6 +6,8 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <cmath>
 #include <mutex>
 #include <thread>
 
@@ -120,6 +122,8 @@ TEST(VizHardening, AFloodingBrowserIsThrottledNotBuffered) {
   o.port = 0;
   o.log = log.fn();
   o.max_queued_bytes = 1u << 20;  // a browser 1 MB behind is disconnected
+  std::atomic<int> handled{0};
+  o.on_control = [&](std::string_view, double) { ++handled; };
   viz::Visualizer v(o);
   v.add_slider("knee", -1, 1, 0.001, 0.0);
   TestBrowser flooder(v.port());
@@ -132,11 +136,13 @@ TEST(VizHardening, AFloodingBrowserIsThrottledNotBuffered) {
   } catch (const std::exception&) {
     // The server may cut the connection first: that is one of the accepted outcomes.
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_TRUE(eventually([&] { return v.dropped_messages() > 0; }));
-  // Only the limit's worth per second is handled; the rest are dropped and counted.
-  EXPECT_LE(20000 - v.dropped_messages(), static_cast<std::uint64_t>(500 * (seconds + 2) + 1));
-  EXPECT_TRUE(eventually([&] { return log.count("dropped") >= 1; }, 15s));
+  // Every frame is either handled or dropped and counted, and only the limit's worth per second
+  // is handled (the server may still be reading when the sender finishes).
+  EXPECT_TRUE(eventually([&] { return handled + v.dropped_messages() >= 20000; }, 20s));
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_GT(v.dropped_messages(), 0u);
+  EXPECT_LE(handled.load(), static_cast<int>(500 * (std::ceil(elapsed) + 1)));
+  EXPECT_GE(log.count("frames a second"), 1);
   // The server still serves others.
   TestBrowser other(v.port());
   EXPECT_TRUE(other.read());
@@ -148,6 +154,10 @@ TEST(VizHardening, OutOfDescriptorsTheAcceptLoopBacksOffInsteadOfSpinning) {
   o.port = 0;
   o.log = log.fn();
   viz::Visualizer v(o);
+  // The client's descriptors (its io_context's epoll, its socket) exist before the table fills.
+  net::io_context ioc;
+  tcp::socket client(ioc);
+  client.open(tcp::v4());
   rlimit saved{};
   ASSERT_EQ(getrlimit(RLIMIT_NOFILE, &saved), 0);
   // Fill the descriptor table (a lowered soft limit keeps it quick), then let one client in.
@@ -156,10 +166,6 @@ TEST(VizHardening, OutOfDescriptorsTheAcceptLoopBacksOffInsteadOfSpinning) {
   ASSERT_EQ(setrlimit(RLIMIT_NOFILE, &low), 0);
   std::vector<int> fillers;
   for (int fd; (fd = ::open("/dev/null", O_RDONLY)) >= 0;) fillers.push_back(fd);
-  ::close(fillers.back());
-  fillers.pop_back();
-  net::io_context ioc;
-  tcp::socket client(ioc);
   client.connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), static_cast<unsigned short>(v.port())));
   // The server cannot accept: it fails, and must not retry thousands of times a second.
   const std::clock_t cpu0 = std::clock();

@@ -91,15 +91,15 @@ void setup_view(CLI::App& app) {
   static ViewOptions o;
   auto* cmd = app.add_subcommand("view", "Show a URDF model in the browser viewer, with joint sliders");
   cmd->add_option("urdf", o.urdf, "URDF file")->required();
-  cmd->add_option("--port", o.port, "Port (default: first free from 7000; 0: any free port)")->check(cli::tcp_port(true));
+  cmd->add_option("--port", o.port, "Port (default: first free from 7000; 0: any free port)")->check(robodyn::cli::tcp_port(true));
   cmd->add_option("--host", o.host, "Interface to bind (default 127.0.0.1: this machine only)");
   cmd->add_option("--allow-origin", o.allow_origin,
                   "Also accept pages from this origin (scheme://host:port; repeatable; '*' = any). By default only "
                   "this viewer's own page on 127.0.0.1/localhost/[::1] (or --host) may connect (docs/viz.md)");
   cmd->add_flag("--floating", o.floating, "Attach the root link by a floating joint");
-  cmd->add_option("--height", o.height, "Height of a floating root [m]")->check(cli::finite_range(-1e3, 1e3, "m"));
+  cmd->add_option("--height", o.height, "Height of a floating root [m]")->check(robodyn::cli::finite_range(-1e3, 1e3, "m"));
   cmd->add_option("--duration", o.duration, "Serve for this many seconds, then exit (default: until Ctrl-C)")
-      ->check(cli::duration_seconds());
+      ->check(robodyn::cli::duration_seconds());
   cmd->add_flag("--json", o.json, "Print the URL as one JSON document");
   cmd->callback([] { run_view(o); });
 }

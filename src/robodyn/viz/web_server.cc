@@ -192,21 +192,19 @@ struct WsSession : std::enable_shared_from_this<WsSession> {
   }
 
   // At most max_inbound_messages_per_second frames per one-second window are handled; the
-  // drops of a window are logged once when it ends.
+  // first drop of a window is logged, the others only counted.
   bool within_rate_limit() {
     const auto now = std::chrono::steady_clock::now();
     if (now - window_start >= std::chrono::seconds(1)) {
-      if (window_dropped > 0)
-        server.log(LogLevel::warning, "viz: browser " + std::to_string(id) + " sent " +
-                                          std::to_string(window_count) + " frames in one second; dropped " +
-                                          std::to_string(window_dropped) + " over the limit of " +
-                                          std::to_string(server.options.max_inbound_messages_per_second));
       window_start = now;
       window_count = window_dropped = 0;
     }
     ++window_count;
     if (window_count <= server.options.max_inbound_messages_per_second) return true;
-    ++window_dropped;
+    if (window_dropped++ == 0)  // once per window, not once per frame
+      server.log(LogLevel::warning, "viz: browser " + std::to_string(id) + " sends more than " +
+                                        std::to_string(server.options.max_inbound_messages_per_second) +
+                                        " frames a second; the rest of this second's are dropped");
     ++server.dropped;
     return false;
   }
