@@ -130,7 +130,7 @@ TEST(VizServer, RejectsNonGetAndOversizedRequests) {
     const auto n = s.read_some(net::buffer(reply), ec);
     return reply.substr(0, n);
   };
-  EXPECT_NE(raw("POST / HTTP/1.1\r\nHost: x\r\nContent-Length: 0\r\n\r\n").find("405"), std::string::npos);
+  EXPECT_NE(raw("POST / HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Length: 0\r\n\r\n").find("405"), std::string::npos);
   // 100 kB of headers: the server answers 413 after its 16 kB limit and closes. The reply can
   // be lost to the TCP reset of the unread rest, so only a reply that arrives is checked.
   const std::string big = raw("GET / HTTP/1.1\r\nHost: x\r\nX-Big: " + std::string(100000, 'a') + "\r\n\r\n");
