@@ -1,5 +1,34 @@
 # Peer libraries wrapped in robodyn's conventions, for cross-checks in tests and
 # side-by-side benchmarks (DESIGN §5, §8). Not part of the robodyn library itself.
+
+# Pinocchio (optional, off by default; CI does not build it): a Pinocchio source kit (a folder
+# whose CMakeLists.txt defines pinocchio_peer, as the peer kit does) or an installed
+# Pinocchio (its pinocchioConfig.cmake under the folder). The kit is compiled with robodyn's
+# own flags (build type, ROBODYN_NATIVE), so both sides of robodyn-bench are built alike.
+set(ROBODYN_PINOCCHIO_DIR "" CACHE PATH "Pinocchio source kit or install prefix (empty: no Pinocchio rows)")
+option(ROBODYN_PINOCCHIO_HEADER_ONLY
+       "With a Pinocchio source kit: build only its URDF parser and compile the algorithms inside robodyn's peer TU (about 5x less CPU than the kit's explicit instantiations; the same code and flags)"
+       OFF)
+if(ROBODYN_PINOCCHIO_DIR)
+  if(EXISTS ${ROBODYN_PINOCCHIO_DIR}/CMakeLists.txt AND ROBODYN_PINOCCHIO_HEADER_ONLY)
+    include(pinocchio_header_only.cmake)
+    set(_pinocchio_target robodyn_pinocchio_parser)
+  elseif(EXISTS ${ROBODYN_PINOCCHIO_DIR}/CMakeLists.txt)
+    add_subdirectory(${ROBODYN_PINOCCHIO_DIR} ${CMAKE_BINARY_DIR}/pinocchio_peer EXCLUDE_FROM_ALL)
+    set(_pinocchio_target pinocchio_peer)
+  else()
+    find_package(pinocchio REQUIRED CONFIG PATHS ${ROBODYN_PINOCCHIO_DIR} NO_DEFAULT_PATH)
+    set(_pinocchio_target pinocchio::pinocchio)
+  endif()
+  # PinocchioPeer (pinocchio_peer.h): Pinocchio's model of the same URDF, the state
+  # conversions, and the calls robodyn-bench times; the only TU that includes Pinocchio.
+  add_library(robodyn_pinocchio_peer STATIC pinocchio_peer.cc pinocchio_peer.h)
+  target_include_directories(robodyn_pinocchio_peer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  target_link_libraries(robodyn_pinocchio_peer PUBLIC robodyn_model Eigen3::Eigen
+                                               PRIVATE ${_pinocchio_target})
+  message(STATUS "Pinocchio rows in robodyn-bench: ${ROBODYN_PINOCCHIO_DIR}")
+endif()
+
 find_package(mujoco QUIET GLOBAL)
 find_package(tinyxml2 QUIET GLOBAL)
 if(NOT mujoco_FOUND OR NOT tinyxml2_FOUND)

@@ -1,6 +1,7 @@
 // The side-by-side table robodyn-bench prints after Google Benchmark's own output: one row
-// per algorithm, the median time of BM_robodyn_<algorithm> and BM_mujoco_<algorithm> in
-// microseconds and their ratio robodyn / mujoco.
+// per algorithm, the median time of BM_robodyn_<algorithm>, BM_pinocchio_<algorithm> (when
+// built with -DROBODYN_PINOCCHIO_DIR) and BM_mujoco_<algorithm> in microseconds, and the
+// ratios robodyn / pinocchio and robodyn / mujoco ("-" where a side did not run).
 //
 // The median is Google Benchmark's "median" aggregate when --benchmark_repetitions gave
 // one, else the median of the measurements seen (a single one without repetitions).
@@ -28,7 +29,9 @@ inline const std::vector<std::string>& canonical_algorithms() {
                                                  "forward_dynamics_cholesky",
                                                  "forward_dynamics_aba",
                                                  "momentum_matrix",
-                                                 "foot_jacobian"};
+                                                 "foot_jacobian",
+                                                 "rnea_derivatives",
+                                                 "aba_derivatives"};
   return names;
 }
 
@@ -38,7 +41,7 @@ class ComparisonTable {
   /// `name` (e.g. "BM_mujoco_mass_matrix", arguments after '/' are kept in the name).
   void add(const std::string& name, const std::string& aggregate, double microseconds) {
     const auto split = split_name(name);
-    if (!split) return;  // not BM_robodyn_* / BM_mujoco_*
+    if (!split) return;  // not BM_robodyn_* / BM_pinocchio_* / BM_mujoco_*
     Entry& e = entries_[*split];
     if (aggregate.empty()) {
       e.samples.push_back(microseconds);
@@ -92,10 +95,12 @@ class ComparisonTable {
   /// The table as text, one row per algorithm.
   std::string format(const std::string& title) const {
     std::string out = title + "\n";
-    out += pad("algorithm", 28) + pad("robodyn [us]", 14, true) + pad("mujoco [us]", 14, true) +
+    out += pad("algorithm", 28) + pad("robodyn [us]", 14, true) + pad("pinocchio [us]", 16, true) +
+           pad("mujoco [us]", 14, true) + pad("robodyn/pinocchio", 19, true) +
            pad("robodyn/mujoco", 16, true) + "\n";
     for (const auto& name : algorithms()) {
       const auto r = median("robodyn", name);
+      const auto p = median("pinocchio", name);
       auto m = median("mujoco", name);
       std::string note;
       if (!m && name == "forward_dynamics_aba") {
@@ -103,7 +108,8 @@ class ComparisonTable {
         if (m) note = "  (vs mujoco forward_dynamics_cholesky: MuJoCo has no ABA)";
       }
       if (!m && name == "momentum_matrix") note = "  (MuJoCo 2.2.2 has no momentum matrix)";
-      out += pad(name, 28) + pad(number(r, 2), 14, true) + pad(number(m, 2), 14, true) +
+      out += pad(name, 28) + pad(number(r, 2), 14, true) + pad(number(p, 2), 16, true) +
+             pad(number(m, 2), 14, true) + pad(r && p ? number(*r / *p, 3) : "-", 19, true) +
              pad(r && m ? number(*r / *m, 3) : "-", 16, true) + note + "\n";
     }
     return out;
@@ -117,7 +123,7 @@ class ComparisonTable {
   using Key = std::pair<std::string, std::string>;  // (library, algorithm)
 
   static std::optional<Key> split_name(const std::string& name) {
-    for (const char* library : {"robodyn", "mujoco"}) {
+    for (const char* library : {"robodyn", "pinocchio", "mujoco"}) {
       const std::string prefix = std::string("BM_") + library + "_";
       if (name.rfind(prefix, 0) == 0 && name.size() > prefix.size()) {
         return Key{library, name.substr(prefix.size())};
@@ -126,7 +132,8 @@ class ComparisonTable {
     return std::nullopt;
   }
   bool has(const std::string& algorithm) const {
-    return entries_.count({"robodyn", algorithm}) || entries_.count({"mujoco", algorithm});
+    return entries_.count({"robodyn", algorithm}) || entries_.count({"pinocchio", algorithm}) ||
+           entries_.count({"mujoco", algorithm});
   }
   static double to_microseconds(benchmark::TimeUnit unit) {
     switch (unit) {

@@ -124,13 +124,11 @@ BENCHMARK(BM_mujoco_forward_dynamics_cholesky);
 
 void BM_mujoco_foot_jacobian(benchmark::State& state) {
   auto& a = atlas();
-  std::vector<double> jacp(3 * a.nv), jacr(3 * a.nv);
+  std::vector<double> J(6 * a.nv);
   std::size_t k = 0;
   for (auto _ : state) {
-    mujoco_rows::body_jacobian(a.m, a.d, a.sample(k++).qpos.data(), a.l_foot, jacp.data(),
-                               jacr.data());
-    benchmark::DoNotOptimize(jacp.data());
-    benchmark::DoNotOptimize(jacr.data());
+    mujoco_rows::foot_jacobian(a.m, a.d, a.sample(k++).qpos.data(), a.l_foot, J.data());
+    benchmark::DoNotOptimize(J.data());
     benchmark::ClobberMemory();
   }
 }

@@ -72,15 +72,15 @@ inline void forward_dynamics(const mjModel* m, mjData* d, const double* qpos, co
   mj_solveM(m, d, qacc, work, 1);
 }
 
-/// The 3 x nv translational (world frame, of the body origin) and 3 x nv rotational
-/// (world frame) Jacobians of `body`: mj_kinematics + mj_comPos (mj_jac needs cdof and
-/// the subtree CoM) + mj_jacBody.
-inline void body_jacobian(const mjModel* m, mjData* d, const double* qpos, int body, double* jacp,
-                          double* jacr) {
+/// The foot-Jacobian row: J (6 x nv, row-major) of `body`'s frame at its origin with world
+/// axes, rows [angular; linear] as robodyn's (rows 0-2 MuJoCo's jacr, rows 3-5 its jacp, the
+/// point Jacobian of the body origin xpos), columns in MuJoCo's qvel: mj_kinematics +
+/// mj_comPos (mj_jac needs cdof and the subtree CoM) + mj_jacBody.
+inline void foot_jacobian(const mjModel* m, mjData* d, const double* qpos, int body, double* J) {
   mju_copy(d->qpos, qpos, m->nq);
   mj_kinematics(m, d);
   mj_comPos(m, d);
-  mj_jacBody(m, d, jacp, jacr, body);
+  mj_jacBody(m, d, J + 3 * m->nv, J, body);
 }
 
 }  // namespace robodyn::bench::mujoco_rows

@@ -6,6 +6,7 @@
 
 #include "robodyn_atlas.h"
 #include "robodyn/dynamics/dynamics.h"
+#include "robodyn/dynamics/world_aligned_jacobian.h"
 
 namespace robodyn::bench {
 namespace {
@@ -106,6 +107,9 @@ void BM_robodyn_momentum_matrix(benchmark::State& bm) {
 }
 BENCHMARK(BM_robodyn_momentum_matrix);
 
+// The 6 x nv Jacobian of the foot frame at its origin with world axes ([ω; ṗ], the same
+// output as the Pinocchio and MuJoCo rows), from a new q: the kinematics of the foot's
+// supporting joints included.
 void BM_robodyn_foot_jacobian(benchmark::State& bm) {
   auto& a = atlas();
   const BodyId foot = a.mechanism.find_body("l_foot");
@@ -113,7 +117,7 @@ void BM_robodyn_foot_jacobian(benchmark::State& bm) {
   std::size_t k = 0;
   for (auto _ : bm) {
     a.next(k);
-    geometric_jacobian(a.state, foot, 0, J);
+    world_aligned_jacobian(a.state, foot, Vec3<double>::Zero(), J);
     benchmark::DoNotOptimize(J.data());
     benchmark::ClobberMemory();
   }

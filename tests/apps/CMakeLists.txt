@@ -2,3 +2,8 @@
 add_test(NAME cli.info_dynamics_and_errors
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:robodyn> ${ROBODYN_MODELS_DIR})
 set_tests_properties(cli.info_dynamics_and_errors PROPERTIES TIMEOUT 120)
+
+# info --timing-samples 0 skips the timings: a 10⁴-link chain is summarized, not timed (issue 22).
+add_test(NAME cli.info_large_chain_skips_timings
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_large_chain_test.sh $<TARGET_FILE:robodyn>)
+set_tests_properties(cli.info_large_chain_skips_timings PROPERTIES TIMEOUT 120)

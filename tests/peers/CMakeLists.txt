@@ -1,5 +1,14 @@
 # Tests of the peer wrappers (peers/): they check the peers against closed forms and the
 # URDFs themselves, so robodyn's own dynamics can later be checked against the peers.
+
+# Pinocchio's rows of robodyn-bench compute what robodyn's compute (only with
+# -DROBODYN_PINOCCHIO_DIR; CI does not build Pinocchio).
+if(TARGET robodyn_pinocchio_peer)
+  robodyn_test(robodyn_pinocchio_conventions_tests SOURCES pinocchio_conventions_test.cc
+               LIBS robodyn_pinocchio_peer robodyn_dynamics)
+  target_include_directories(robodyn_pinocchio_conventions_tests PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks/dynamics)
+endif()
+
 if(NOT TARGET robodyn_mujoco_peer)
   return()
 endif()
@@ -15,7 +24,7 @@ if(TARGET benchmark::benchmark)
 endif()
 
 # The MuJoCo rows of robodyn-bench compute what their names say.
-robodyn_test(robodyn_bench_mujoco_rows_tests SOURCES mujoco_rows_test.cc LIBS robodyn_mujoco_peer)
+robodyn_test(robodyn_bench_mujoco_rows_tests SOURCES mujoco_rows_test.cc LIBS robodyn_mujoco_peer robodyn_dynamics)
 target_include_directories(robodyn_bench_mujoco_rows_tests PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks/dynamics)
 
 # The benchmark program runs and keeps --benchmark_format=json parseable (not a timing test:

@@ -1,5 +1,5 @@
-// robodyn-bench's comparison table: pairing of BM_robodyn_X with BM_mujoco_X, medians,
-// ratios and the rows without a MuJoCo counterpart.
+// robodyn-bench's comparison table: pairing of BM_robodyn_X with BM_pinocchio_X and
+// BM_mujoco_X, medians, ratios and the rows without a MuJoCo counterpart.
 #include "comparison_table.h"
 
 #include <gtest/gtest.h>
@@ -61,6 +61,31 @@ TEST(ComparisonTable, RowsInPaperOrderWithRatios) {
   EXPECT_NE(row("forward_dynamics_aba").find("no ABA"), std::string::npos) << text;
   EXPECT_NE(row("momentum_matrix").find("no momentum matrix"), std::string::npos) << text;
   EXPECT_EQ(text.rfind("title\n", 0), 0u);
+}
+
+TEST(ComparisonTable, PinocchioColumnAndRatio) {
+  ComparisonTable t;
+  t.add("BM_robodyn_aba_derivatives", "", 3.0);
+  t.add("BM_pinocchio_aba_derivatives", "", 4.0);
+  t.add("BM_robodyn_foot_jacobian", "", 0.5);
+  t.add("BM_pinocchio_foot_jacobian", "", 1.0);
+  t.add("BM_mujoco_foot_jacobian", "", 2.0);
+  EXPECT_EQ(t.median("pinocchio", "aba_derivatives"), 4.0);
+  EXPECT_EQ(t.algorithms(), (std::vector<std::string>{"foot_jacobian", "aba_derivatives"}));
+  const std::string text = t.format("title");
+  EXPECT_NE(text.find("robodyn/pinocchio"), std::string::npos) << text;
+  const auto line = [&](const std::string& name) {
+    const auto start = text.find("\n" + name + " ");
+    return text.substr(start + 1, text.find('\n', start + 1) - start - 1);
+  };
+  // foot_jacobian: 0.50, 1.00, 2.00, then robodyn/pinocchio 0.500 before robodyn/mujoco 0.250.
+  const std::string foot = line("foot_jacobian");
+  EXPECT_LT(foot.find("1.00"), foot.find("2.00")) << foot;
+  EXPECT_LT(foot.find("0.500"), foot.find("0.250")) << foot;
+  // aba_derivatives has no MuJoCo row: its robodyn/mujoco ratio is "-".
+  const std::string aba = line("aba_derivatives");
+  EXPECT_NE(aba.find("0.750"), std::string::npos) << aba;
+  EXPECT_EQ(aba.back(), '-') << aba;
 }
 
 }  // namespace

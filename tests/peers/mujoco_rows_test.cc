@@ -9,6 +9,8 @@
 
 #include "atlas_states.h"
 #include "peers/mujoco_peer.h"
+#include "robodyn/dynamics/world_aligned_jacobian.h"
+#include "robodyn/model/urdf_mechanism.h"
 
 namespace robodyn::bench {
 namespace {
@@ -106,11 +108,9 @@ TEST_F(MujocoRows, ForwardDynamics) {
 
 TEST_F(MujocoRows, FootJacobianMapsVelocitiesToTheFootTwist) {
   const int foot = peer_.body_id("l_foot");
-  std::vector<double> jacp(3 * nv_), jacr(3 * nv_);
-  for (int i = 0; i < 2; ++i) {
-    mujoco_rows::body_jacobian(m_, d_, qpos_[i].data(), foot, jacp.data(), jacr.data());
-  }
-  const Eigen::Map<RowMajor> Jp(jacp.data(), 3, nv_), Jr(jacr.data(), 3, nv_);
+  std::vector<double> J(6 * nv_);
+  for (int i = 0; i < 2; ++i) mujoco_rows::foot_jacobian(m_, d_, qpos_[i].data(), foot, J.data());
+  const Eigen::Map<RowMajor> Jr(J.data(), 3, nv_), Jp(J.data() + 3 * nv_, 3, nv_);
   // MuJoCo's own foot velocity through its velocity kinematics (cvel), world orientation.
   mju_copy(d_->qpos, qpos_[1].data(), m_->nq);
   mju_copy(d_->qvel, qvel_[1].data(), nv_);
@@ -122,6 +122,22 @@ TEST_F(MujocoRows, FootJacobianMapsVelocitiesToTheFootTwist) {
                         v = Eigen::Map<Eigen::Vector3d>(twist + 3);
   EXPECT_LT((Jr * qvel - w).norm(), kRel * w.norm());
   EXPECT_LT((Jp * qvel - v).norm(), kRel * v.norm());
+}
+
+TEST_F(MujocoRows, FootJacobianRowsComputeTheSameMatrixAsRobodyns) {
+  // Both rows give the 6 x nv Jacobian of the foot frame at its origin, world axes, rows
+  // [angular; linear]; MuJoCo's columns are in qvel = T v, so robodyn's J = J_mujoco T.
+  const int foot = peer_.body_id("l_foot");
+  RowMajor J_mujoco(6, nv_);
+  mujoco_rows::foot_jacobian(m_, d_, qpos_[0].data(), foot, J_mujoco.data());
+  mujoco_rows::foot_jacobian(m_, d_, qpos_[1].data(), foot, J_mujoco.data());
+  const Mechanism atlas = mechanism_from_urdf(atlas_urdf(), {.floating = true});
+  MechanismState<double> state(atlas);
+  state.set_q(s_.q);
+  Mat6X<double> J(6, atlas.nv());
+  world_aligned_jacobian(state, atlas.find_body("l_foot"), Vec3<double>::Zero(), J);
+  const Eigen::MatrixXd expected = J_mujoco * peer_.velocity_map(s_.q);
+  EXPECT_LT((J - expected).cwiseAbs().maxCoeff(), 1e-12 * (1 + expected.cwiseAbs().maxCoeff()));
 }
 
 }  // namespace

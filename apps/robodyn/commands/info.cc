@@ -38,7 +38,7 @@ double median_us(MechanismState<double>& state, int samples, F&& f) {
     vs.push_back(state.v());
   }
   std::vector<double> batch;
-  const int per_batch = 64;
+  const int per_batch = std::min(64, samples);
   for (int b = 0; b < std::max(1, samples / per_batch); ++b) {
     double total = 0;
     for (int i = 0; i < per_batch; ++i) {
@@ -54,6 +54,25 @@ double median_us(MechanismState<double>& state, int samples, F&& f) {
   return batch[batch.size() / 2];
 }
 
+// The timings of `info` (an empty object with --timing-samples 0: nothing is evaluated or
+// allocated, so a huge model is summarized in time and memory linear in its size).
+json dynamics_timings(const Mechanism& m, MechanismState<double>& state, int samples) {
+  json timings = json::object();
+  if (samples <= 0) return timings;
+  DynamicsResult<double> result(m);
+  VecX<double> tau = VecX<double>::Zero(m.nv()), out(m.nv());
+  timings["mass_matrix_us"] = median_us(state, samples, [&] { mass_matrix(state, result.mass_matrix); });
+  timings["dynamics_bias_us"] = median_us(state, samples, [&] { dynamics_bias(state, result, out); });
+  timings["inverse_dynamics_us"] = median_us(state, samples, [&] { inverse_dynamics(state, result, tau, out); });
+  timings["forward_dynamics_aba_us"] = median_us(state, samples, [&] { forward_dynamics_aba(state, result, tau); });
+  if (!m.loop_joints().empty()) {
+    ConstrainedDynamicsWorkspace<double> w(m);
+    timings["constrained_forward_dynamics_us"] =
+        median_us(state, samples, [&] { constrained_forward_dynamics(state, result, tau, w); });
+  }
+  return timings;
+}
+
 void run_info(const InfoOptions& o) {
   UrdfMechanismOptions options;
   options.floating = o.floating;
@@ -61,23 +80,13 @@ void run_info(const InfoOptions& o) {
   const Mechanism m = mechanism_from_urdf(o.urdf, options);
   MechanismState<double> state(m);
   const Vec3<double> com = center_of_mass(state);
-  DynamicsResult<double> result(m);
-  VecX<double> tau = VecX<double>::Zero(m.nv()), out(m.nv());
-  json timings = {
-      {"mass_matrix_us", median_us(state, o.timing_samples, [&] { mass_matrix(state, result.mass_matrix); })},
-      {"dynamics_bias_us", median_us(state, o.timing_samples, [&] { dynamics_bias(state, result, out); })},
-      {"inverse_dynamics_us", median_us(state, o.timing_samples, [&] { inverse_dynamics(state, result, tau, out); })},
-      {"forward_dynamics_aba_us", median_us(state, o.timing_samples, [&] { forward_dynamics_aba(state, result, tau); })},
-  };
+  const json timings = dynamics_timings(m, state, o.timing_samples);
   json loops = json::array();
   for (const LoopJoint& l : m.loop_joints())
     loops.push_back({{"name", l.name}, {"type", joint_type_name(l.type)}, {"body1", m.body(l.body1).name},
                      {"body2", m.body(l.body2).name}});
   json closure = nullptr;
   if (!m.loop_joints().empty()) {
-    ConstrainedDynamicsWorkspace<double> w(m);
-    timings["constrained_forward_dynamics_us"] =
-        median_us(state, o.timing_samples, [&] { constrained_forward_dynamics(state, result, tau, w); });
     if (o.close_loops) {
       state.set_zero();
       const LoopClosureReport r = close_loops_report(state, 1e-12, 200);
@@ -132,8 +141,12 @@ void run_info(const InfoOptions& o) {
   for (const auto& n : m.q_names()) std::cout << n << " ";
   std::cout << "\n  v: ";
   for (const auto& n : m.v_names()) std::cout << n << " ";
-  std::cout << "\n  timings (median per call, new random state each call):\n";
-  for (auto& [k, v] : timings.items()) std::cout << "    " << std::setw(34) << k << v.get<double>() << "\n";
+  if (timings.empty()) {
+    std::cout << "\n  timings: skipped (--timing-samples 0)\n";
+  } else {
+    std::cout << "\n  timings (median per call, new random state each call):\n";
+    for (auto& [k, v] : timings.items()) std::cout << "    " << std::setw(34) << k << v.get<double>() << "\n";
+  }
   for (const auto& w : m.warnings()) std::cerr << "warning: " << w << "\n";
 }
 
