@@ -7,6 +7,7 @@
 
 #include "allocation_counter.h"
 #include "dynamics_test_util.h"
+#include "robodyn/dynamics/world_aligned_jacobian.h"
 #include "robodyn/model/urdf_mechanism.h"
 
 namespace robodyn {
