@@ -6,11 +6,10 @@ find_package(nlohmann_json 3 REQUIRED)
 
 file(GLOB ROBODYN_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/robodyn/commands/*.cc)
 add_executable(robodyn robodyn/main.cc robodyn/command_registry.cc ${ROBODYN_COMMAND_SOURCES})
-target_sources(robodyn PRIVATE robodyn/balance_setup.cc)  # shared by balance, sim-server, balance-controller
 target_include_directories(robodyn PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(robodyn PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json robodyn_common)
 # Commands link the modules they need; a module that is not built yet is simply absent.
-foreach(module IN ITEMS spatial model dynamics contact sim qp viz control lcm)
+foreach(module IN ITEMS spatial model dynamics contact sim qp viz control lcm scenarios)
   if(TARGET robodyn_${module})
     target_link_libraries(robodyn PRIVATE robodyn_${module})
   endif()

@@ -3,7 +3,7 @@
 # in-process `robodyn balance` CLI. CTest names start with "lcm.".
 file(GLOB ROBODYN_LCM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 add_executable(robodyn_lcm_tests ${ROBODYN_LCM_TESTS})
-target_link_libraries(robodyn_lcm_tests PRIVATE robodyn_test_support robodyn_lcm robodyn_sim GTest::gtest
+target_link_libraries(robodyn_lcm_tests PRIVATE robodyn_test_support robodyn_lcm robodyn_sim robodyn_scenarios GTest::gtest
                                                 GTest::gtest_main)
 target_compile_definitions(robodyn_lcm_tests PRIVATE ROBODYN_MODELS_DIR="${ROBODYN_MODELS_DIR}")
 gtest_discover_tests(robodyn_lcm_tests TEST_PREFIX "lcm." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

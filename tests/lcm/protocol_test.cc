@@ -9,6 +9,7 @@
 #include <functional>
 
 #include "allocation_counter.h"
+#include "atlas_scene.h"
 #include "robodyn/common/error.h"
 #include "robodyn/lcm/lcm.h"
 #include "robodyn/model/urdf_mechanism.h"
@@ -18,15 +19,8 @@
 namespace robodyn::lcm {
 namespace {
 
-struct Scene {
-  Mechanism m = mechanism_from_urdf(ROBODYN_MODELS_DIR "/atlas/atlas.urdf", {.floating = true});
-  SoftContact contact{m, contact_points_from_collisions(m), {HalfSpace::ground()}, atlas_contact_model()};
-  MechanismState<double> state{m};
-  Scene() {
-    set_atlas_nominal_configuration(state);
-    state.resize_s(contact.num_states());
-    place_on_ground(state, contact);
-  }
+struct Scene : testing::AtlasScene {
+  const Mechanism& m = mechanism;
 };
 
 template <typename Message>

@@ -5,16 +5,16 @@
 #include <iomanip>
 #include <iostream>
 
-#include "apps/robodyn/balance_setup.h"
 #include "apps/robodyn/command_registry.h"
 #include "robodyn/common/error.h"
+#include "robodyn/scenarios/balance_run.h"
 
 namespace {
 
 using namespace robodyn;
 
 struct Options {
-  cli::BalanceRunOptions run;
+  scenarios::BalanceRunOptions run;
   bool headless = false;
   bool view = false;
   bool json = false;
@@ -38,12 +38,12 @@ void print_text(const nlohmann::json& d) {
 }
 
 void run(const Options& opt) {
-  cli::BalanceRunOptions o = opt.run;
+  scenarios::BalanceRunOptions o = opt.run;
   o.view = !opt.headless || opt.view;
   o.spawn_controller = !o.lcm_url.empty();
   o.private_network = opt.private_network && (o.lcm_url.rfind("udpm://", 0) == 0 || o.lcm_url.rfind("mpudpm://", 0) == 0);
   o.quiet = opt.json;
-  const nlohmann::json doc = cli::run_balance(o);
+  const nlohmann::json doc = scenarios::run_balance(o);
   if (opt.json) std::cout << doc.dump(2) << "\n";
   else print_text(doc);
   if (doc["status"] != "completed") throw Error("balance: " + doc["message"].get<std::string>());
@@ -63,7 +63,7 @@ void setup(CLI::App& app) {
                 "With a udpm:// URL (default on): run LCM and the controller inside a private network namespace "
                 "made for the run (needs root), so no packet can leave the machine; the viewer still serves on "
                 "127.0.0.1. --no-private-network: use the current namespace (one you made with unshare --net)");
-  cmd->add_option("--controller", o.run.controller, std::string("Balancing controller: ") + cli::kBalanceControllers);
+  cmd->add_option("--controller", o.run.controller, std::string("Balancing controller: ") + scenarios::kBalanceControllers);
   cmd->add_option("--push", o.run.push, "Push the pelvis along +x with this force [N] for --push-duration s")
       ->check(CLI::Number);
   cmd->add_option("--push-time", o.run.push_time, "When the push starts [s]")->check(CLI::NonNegativeNumber);

@@ -5,10 +5,12 @@
 #include <cstdio>
 #include <csignal>
 
-#include "apps/robodyn/balance_setup.h"
 #include "apps/robodyn/command_registry.h"
 #include "robodyn/common/error.h"
 #include "robodyn/lcm/lcm.h"
+#include "robodyn/scenarios/atlas_scene.h"
+#include "robodyn/scenarios/balance_controllers.h"
+#include "robodyn/scenarios/process.h"
 
 namespace {
 
@@ -17,16 +19,16 @@ using namespace robodyn;
 volatile std::sig_atomic_t g_stop = 0;
 
 struct Options {
-  std::string url, controller = cli::kDefaultBalanceController, urdf;
+  std::string url, controller = scenarios::kDefaultBalanceController, urdf;
   double idle_timeout = 5.0, startup_timeout = 30.0;
   int rt_priority = 0, cpu = -1;
 };
 
 void run(const Options& o) {
-  cli::set_realtime_priority(o.rt_priority);
-  cli::pin_to_cpu(o.cpu);
-  cli::AtlasScene scene(o.urdf.empty() ? cli::default_atlas_urdf() : o.urdf);
-  std::unique_ptr<Controller<double>> controller = cli::make_balance_controller(o.controller, scene.state, scene.contact);
+  scenarios::set_realtime_priority(o.rt_priority);
+  scenarios::pin_to_cpu(o.cpu);
+  scenarios::AtlasScene scene(o.urdf.empty() ? scenarios::default_atlas_urdf() : o.urdf);
+  std::unique_ptr<Controller<double>> controller = scenarios::make_balance_controller(o.controller, scene.state, scene.contact);
   lcm::LcmTransport transport(o.url);
   MechanismState<double> state(scene.mechanism);
   state.resize_s(scene.contact.num_states());
@@ -54,7 +56,7 @@ void setup(CLI::App& app) {
   static Options o;
   auto* cmd = app.add_subcommand("balance-controller", "Run the balancing controller on states received over LCM");
   cmd->add_option("--lcm", o.url, "LCM URL (required; udpm:// only inside a private network namespace)")->required();
-  cmd->add_option("--controller", o.controller, std::string("Balancing controller: ") + cli::kBalanceControllers);
+  cmd->add_option("--controller", o.controller, std::string("Balancing controller: ") + scenarios::kBalanceControllers);
   cmd->add_option("--urdf", o.urdf, "Atlas URDF (default: models/atlas/atlas.urdf)")->check(CLI::ExistingFile);
   cmd->add_option("--idle-timeout", o.idle_timeout, "Exit when no state has arrived for this long [s]")->check(CLI::PositiveNumber);
   cmd->add_option("--startup-timeout", o.startup_timeout, "Wait this long for the first state [s]")->check(CLI::PositiveNumber);

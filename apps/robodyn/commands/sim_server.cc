@@ -4,16 +4,16 @@
 // `robodyn balance-controller --lcm URL` next to it (`robodyn balance --lcm URL` does both).
 #include <iostream>
 
-#include "apps/robodyn/balance_setup.h"
 #include "apps/robodyn/command_registry.h"
 #include "robodyn/common/error.h"
+#include "robodyn/scenarios/balance_run.h"
 
 namespace {
 
 using namespace robodyn;
 
 void setup(CLI::App& app) {
-  static cli::BalanceRunOptions o;
+  static scenarios::BalanceRunOptions o;
   static bool headless = true;
   auto* cmd = app.add_subcommand("sim-server", "Simulate Atlas and exchange state and commands over LCM in lock step");
   cmd->add_option("--lcm", o.lcm_url, "LCM URL (required; udpm:// only inside a private network namespace)")->required();
@@ -39,7 +39,7 @@ void setup(CLI::App& app) {
     o.view = !headless;
     o.controller = "remote";
     o.quiet = true;
-    const nlohmann::json doc = cli::run_balance(o);
+    const nlohmann::json doc = scenarios::run_balance(o);
     std::cout << doc.dump(2) << "\n";
     if (doc["status"] != "completed") throw Error("sim-server: " + doc["message"].get<std::string>());
   });

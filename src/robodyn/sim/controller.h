@@ -59,9 +59,10 @@ class PeriodicController : public Controller<T> {
     if (num_ticks_ == 0 || t < last_tick_ - slack || t > last_tick_ + period_ + slack) failed_ = true;
     tau = held_;
   }
-  bool failed() const override { return failed_; }
+  /// Its own failure (a missed tick) or the inner controller's.
+  bool failed() const override { return failed_ || inner_->failed(); }
   const char* message() const override {
-    return failed_ ? "periodic controller evaluated outside its current period (a tick was missed)" : "";
+    return failed_ ? "periodic controller evaluated outside its current period (a tick was missed)" : inner_->message();
   }
 
   int num_ticks() const { return num_ticks_; }
