@@ -6,7 +6,7 @@ add_library(robodyn_test_support OBJECT support/allocation_counter.cc)
 target_include_directories(robodyn_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support
                                                        ${PROJECT_SOURCE_DIR}/src)
 
-foreach(module IN ITEMS common spatial model dynamics contact sim qp viz control lcm scalars apps peers)
+foreach(module IN ITEMS common spatial model dynamics contact sim qp viz control lcm scenarios scalars apps peers)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
@@ -14,3 +14,6 @@ endforeach()
 
 # Layering (DESIGN §1): no module includes a header of a higher layer.
 add_test(NAME layering COMMAND ${PROJECT_SOURCE_DIR}/tools/check-layering ${PROJECT_SOURCE_DIR}/src/robodyn)
+# …and the checker itself refuses upward includes (the scenarios layer included).
+add_test(NAME layering_rejects_upward_includes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh ${PROJECT_SOURCE_DIR}/tools/check-layering)
