@@ -88,8 +88,8 @@ void set_up_lcm(const BalanceRunOptions& o, const std::string& urdf, AtlasScene&
   lo.expected_ticks = expected_ticks;
   side.link = std::make_unique<lcm::SimulatorLink>(*side.transport, scene.mechanism, lo);
   side.remote = std::make_unique<LcmRemoteController>(*side.link);
-  side.periodic = std::make_unique<PeriodicController<double>>(1.0 / o.rate, *side.remote,
-                                                               scene.mechanism.nv());
+  side.periodic =
+      std::make_unique<RemotePeriodicController>(1.0 / o.rate, *side.remote, scene.mechanism.nv());
   if (o.spawn_controller)
     side.child.start({"balance-controller", "--lcm", o.lcm_url, "--controller", o.controller,
                       "--urdf", urdf, "--rt-priority", std::to_string(o.rt_priority), "--cpu",

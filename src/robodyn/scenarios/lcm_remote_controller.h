@@ -1,7 +1,8 @@
 // The controller in another process, seen from the simulator: a Controller<double> whose
 // compute() exchanges one state and one command over LCM (lcm::SimulatorLink). Wrapped in a
-// PeriodicController it is called once per tick and its τ held until the next one — the same
-// zero-order hold and missed-tick checks as any digital controller in the simulator.
+// PeriodicController (RemotePeriodicController) it is called once per tick and its τ held
+// until the next one — the same zero-order hold and missed-tick checks as any digital
+// controller in the simulator.
 #pragma once
 
 #include <string>
@@ -27,6 +28,21 @@ class LcmRemoteController : public Controller<double> {
   long ticks_ = 0;
   bool failed_ = false;
   std::string message_;
+};
+
+/// The PeriodicController that ticks an LcmRemoteController; it also reports the remote's
+/// failure (a PeriodicController by itself reports only its own missed ticks).
+class RemotePeriodicController : public PeriodicController<double> {
+ public:
+  RemotePeriodicController(double period, LcmRemoteController& remote, int nv)
+      : PeriodicController<double>(period, remote, nv), remote_(&remote) {}
+  bool failed() const override { return PeriodicController<double>::failed() || remote_->failed(); }
+  const char* message() const override {
+    return remote_->failed() ? remote_->message() : PeriodicController<double>::message();
+  }
+
+ private:
+  const LcmRemoteController* remote_;
 };
 
 }  // namespace robodyn::scenarios

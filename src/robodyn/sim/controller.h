@@ -59,10 +59,9 @@ class PeriodicController : public Controller<T> {
     if (num_ticks_ == 0 || t < last_tick_ - slack || t > last_tick_ + period_ + slack) failed_ = true;
     tau = held_;
   }
-  /// Its own failure (a missed tick) or the inner controller's.
-  bool failed() const override { return failed_ || inner_->failed(); }
+  bool failed() const override { return failed_; }
   const char* message() const override {
-    return failed_ ? "periodic controller evaluated outside its current period (a tick was missed)" : inner_->message();
+    return failed_ ? "periodic controller evaluated outside its current period (a tick was missed)" : "";
   }
 
   int num_ticks() const { return num_ticks_; }
