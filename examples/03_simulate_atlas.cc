@@ -8,19 +8,19 @@
 #include <iostream>
 
 #include "robodyn/dynamics/momentum.h"
-#include "robodyn/scenarios/atlas_scene.h"
+#include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/sim/sim.h"
 
 int main() {
   using namespace robodyn;
   const double duration = std::getenv("ROBODYN_EXAMPLE_SHORT") ? 1.0 : 10.0;
-  // Atlas floating on its 12 foot points (k = 500e3, α = 0.2, μ = 0.8, k_f = 20e3, b = 100),
-  // in its nominal pose (knees 1.1, hip/ankle pitch −0.55, arms out), feet at their static
-  // penetration.
-  scenarios::AtlasScene scene("models/atlas/atlas.urdf");
-  const Mechanism& atlas = scene.mechanism;
-  const SoftContact& contact = scene.contact;
-  MechanismState<double>& state = scene.state;
+  const Mechanism atlas = mechanism_from_urdf("models/atlas/atlas.urdf", {.floating = true});
+  const SoftContact contact(atlas, contact_points_from_collisions(atlas), {HalfSpace::ground()},
+                            atlas_contact_model());  // k = 500e3, α = 0.2, μ = 0.8, k_f = 20e3, b = 100
+
+  MechanismState<double> state(atlas);
+  set_atlas_nominal_configuration(state);  // knees 1.1, hip/ankle pitch −0.55, arms out
+  place_on_ground(state, contact);         // feet at their static penetration
   PdHoldController hold = make_pd_hold(state, &contact);
 
   SimulationOptions<double> options;

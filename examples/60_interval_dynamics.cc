@@ -10,7 +10,7 @@
 #include "robodyn/model/joint_kinematics.h"
 #include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/scalars/interval_dynamics.h"
-#include "robodyn/scenarios/atlas_scene.h"
+#include "robodyn/sim/standing.h"
 
 using namespace robodyn;
 
@@ -78,7 +78,7 @@ int main() {
   // --- Atlas (floating base at its nominal pose), every joint angle boxed ------------------
   const Mechanism atlas = mechanism_from_urdf(models + "atlas/atlas.urdf", {.floating = true});
   MechanismState<double> nominal(atlas);
-  scenarios::set_atlas_nominal_configuration(nominal);
+  set_atlas_nominal_configuration(nominal);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   VecX<double> va(atlas.nv()), vdota(atlas.nv());

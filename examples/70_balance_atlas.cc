@@ -7,17 +7,19 @@
 
 #include "robodyn/control/standing_controller.h"
 #include "robodyn/dynamics/momentum.h"
-#include "robodyn/scenarios/atlas_scene.h"
+#include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/sim/sim.h"
 
 int main() {
   using namespace robodyn;
   const double duration = std::getenv("ROBODYN_EXAMPLE_SHORT") ? 1.0 : 10.0;
-  // Atlas on its 12 foot points, nominal pose (knees 1.1 rad), feet at their static penetration.
-  scenarios::AtlasScene scene("models/atlas/atlas.urdf");
-  const Mechanism& atlas = scene.mechanism;
-  const SoftContact& contact = scene.contact;
-  MechanismState<double>& state = scene.state;
+  const Mechanism atlas = mechanism_from_urdf("models/atlas/atlas.urdf", {.floating = true});
+  const SoftContact contact(atlas, contact_points_from_collisions(atlas), {HalfSpace::ground()},
+                            atlas_contact_model());
+  MechanismState<double> state(atlas);
+  set_atlas_nominal_configuration(state);  // knees 1.1 rad, pelvis at 0.85 m
+  state.resize_s(contact.num_states());
+  place_on_ground(state, contact);
 
   // The controller: CoM PD (weighted), pelvis orientation and feet (hard), upper-body posture.
   control::StandingController balance(atlas, contact.points(), state);

@@ -8,7 +8,6 @@
 
 #include "robodyn/control/control.h"
 #include "robodyn/model/urdf_mechanism.h"
-#include "robodyn/scenarios/atlas_scene.h"
 #include "robodyn/sim/sim.h"
 
 int main() {
@@ -16,7 +15,7 @@ int main() {
   const double duration = std::getenv("ROBODYN_EXAMPLE_SHORT") ? 1.5 : 3.0;
   const Mechanism atlas = mechanism_from_urdf("models/atlas/atlas.urdf");  // fixed pelvis
   MechanismState<double> state(atlas);
-  scenarios::set_atlas_nominal_configuration(state);
+  set_atlas_nominal_configuration(state);
   const VecX<double> q_nominal = state.q();
 
   const BodyId hand = atlas.find_body("l_hand");

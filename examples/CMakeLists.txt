@@ -2,7 +2,7 @@
 # short horizon. Every example links the whole library.
 file(GLOB ROBODYN_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/[0-9][0-9]_*.cc)
 set(_all_modules)
-foreach(module IN ITEMS common spatial model dynamics contact sim qp viz control lcm scenarios)
+foreach(module IN ITEMS common spatial model dynamics contact sim qp viz control lcm)
   if(TARGET robodyn_${module})
     list(APPEND _all_modules robodyn_${module})
   endif()

@@ -35,7 +35,7 @@ set_target_properties(robodyn_python PROPERTIES
   OUTPUT_NAME _robodyn
   LIBRARY_OUTPUT_DIRECTORY ${ROBODYN_PYTHON_PACKAGE}
   CXX_VISIBILITY_PRESET hidden)
-target_link_libraries(robodyn_python PRIVATE robodyn_scenarios robodyn_control robodyn_viz robodyn_sim robodyn_contact
+target_link_libraries(robodyn_python PRIVATE robodyn_control robodyn_viz robodyn_sim robodyn_contact
   robodyn_qp robodyn_dynamics robodyn_model)
 # Uncertainty propagation with the Measurement scalar, when the scalars module is built.
 if(TARGET robodyn_scalars)

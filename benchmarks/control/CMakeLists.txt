@@ -2,7 +2,7 @@
 # and the closed-loop balancing simulation without LCM.
 if(TARGET robodyn_control)
   add_executable(robodyn-control-bench atlas_balance_bench.cc)
-  target_link_libraries(robodyn-control-bench PRIVATE benchmark::benchmark robodyn_control robodyn_scenarios)
+  target_link_libraries(robodyn-control-bench PRIVATE benchmark::benchmark robodyn_control)
   target_compile_definitions(robodyn-control-bench PRIVATE ROBODYN_MODELS_DIR="${ROBODYN_MODELS_DIR}")
   set_target_properties(robodyn-control-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endif()

@@ -12,7 +12,7 @@
 #include <random>
 
 #include "robodyn/control/standing_controller.h"
-#include "robodyn/scenarios/atlas_scene.h"
+#include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/sim/sim.h"
 
 namespace {
@@ -20,11 +20,15 @@ namespace {
 using namespace robodyn;
 using Clock = std::chrono::steady_clock;
 
-// The scenarios layer's Atlas scene, under the names used below.
-struct Scene : scenarios::AtlasScene {
-  Scene() : scenarios::AtlasScene(std::string(ROBODYN_MODELS_DIR) + "/atlas/atlas.urdf") {}
-  const Mechanism& m = mechanism;
-  MechanismState<double>& nominal = state;
+struct Scene {
+  Mechanism m = mechanism_from_urdf(std::string(ROBODYN_MODELS_DIR) + "/atlas/atlas.urdf", {.floating = true});
+  SoftContact contact{m, contact_points_from_collisions(m), {HalfSpace::ground()}, atlas_contact_model()};
+  MechanismState<double> nominal{m};
+  Scene() {
+    set_atlas_nominal_configuration(nominal);
+    nominal.resize_s(contact.num_states());
+    place_on_ground(nominal, contact);
+  }
 };
 
 Scene& scene() {

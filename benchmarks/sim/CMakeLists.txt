@@ -2,7 +2,7 @@
 # its 12 foot points, per integrator and step; MuJoCo on the same scene when the peer is built.
 if(TARGET robodyn_sim)
   add_executable(robodyn-sim-bench atlas_standing_bench.cc strandbeest_walking_bench.cc)
-  target_link_libraries(robodyn-sim-bench PRIVATE benchmark::benchmark robodyn_sim robodyn_scenarios)
+  target_link_libraries(robodyn-sim-bench PRIVATE benchmark::benchmark robodyn_sim)
   if(TARGET robodyn_mujoco_peer)
     target_sources(robodyn-sim-bench PRIVATE mujoco_standing.cc mujoco_standing.h)
     target_link_libraries(robodyn-sim-bench PRIVATE robodyn_mujoco_peer tinyxml2::tinyxml2)

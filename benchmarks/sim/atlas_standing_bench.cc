@@ -22,19 +22,15 @@
 #endif
 
 #include "robodyn/model/urdf_mechanism.h"
-#include "robodyn/scenarios/atlas_scene.h"
 #include "robodyn/sim/sim.h"
 
 namespace {
 
 using namespace robodyn;
 
-// The scenarios layer's Atlas scene (its state, already placed, is not used: each benchmark
-// places its own copy).
-struct Scene : scenarios::AtlasScene {
-  Scene() : scenarios::AtlasScene(std::string(ROBODYN_MODELS_DIR) + "/atlas/atlas.urdf") {}
-  const Mechanism& m = mechanism;
-};
+struct Scene {
+  Mechanism m = mechanism_from_urdf(std::string(ROBODYN_MODELS_DIR) + "/atlas/atlas.urdf", {.floating = true});
+  SoftContact contact{m, contact_points_from_collisions(m), {HalfSpace::ground()}, atlas_contact_model()};
 };
 
 double cpu_seconds() {  // this thread's CPU time
@@ -54,7 +50,7 @@ void BM_AtlasStanding(benchmark::State& bench, IntegratorKind kind, double dt, i
   const char* env = std::getenv("ROBODYN_SIM_BENCH_SECONDS");
   const double duration = env ? std::atof(env) : 2.0;
   MechanismState<double> nominal(sc.m);
-  scenarios::set_atlas_nominal_configuration(nominal);
+  set_atlas_nominal_configuration(nominal);
   place_on_ground(nominal, sc.contact);
   PdHoldController pd = make_pd_hold(nominal, &sc.contact);
   SimulationOptions<double> options;
@@ -124,7 +120,7 @@ BENCHMARK_CAPTURE(BM_AtlasStanding, ros2_adaptive_tol1e-4, IntegratorKind::rosen
 bench::MujocoStanding& mujoco_scene() {
   static MechanismState<double> nominal = [] {
     MechanismState<double> s(scene().m);
-    scenarios::set_atlas_nominal_configuration(s);
+    set_atlas_nominal_configuration(s);
     place_on_ground(s, scene().contact);
     return s;
   }();
@@ -137,7 +133,7 @@ void BM_MujocoStanding(benchmark::State& bench, bench::MujocoIntegrator kind, do
   const char* env = std::getenv("ROBODYN_SIM_BENCH_SECONDS");
   const double duration = env ? std::atof(env) : 2.0;
   MechanismState<double> nominal(sc.m);
-  scenarios::set_atlas_nominal_configuration(nominal);
+  set_atlas_nominal_configuration(nominal);
   place_on_ground(nominal, sc.contact);
   // robodyn's controller, gains and feed-forward, evaluated on MuJoCo's state.
   PdHoldController pd = make_pd_hold(nominal, &sc.contact);

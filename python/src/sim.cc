@@ -6,7 +6,6 @@
 
 #include "bindings.h"
 #include "robodyn/contact/soft_contact.h"
-#include "robodyn/scenarios/atlas_scene.h"
 #include "robodyn/sim/sim.h"
 #include "sim_types.h"
 
@@ -58,7 +57,7 @@ void init_sim(py::module_& m) {
       .def(py::init<>())
       .def_readwrite("normal", &SoftContactModel::normal)
       .def_readwrite("friction", &SoftContactModel::friction);
-  m.def("atlas_contact_model", &scenarios::atlas_contact_model, "AtlasRobot.jl's model: k = 500e3, alpha = 0.2, mu = 0.8.");
+  m.def("atlas_contact_model", &atlas_contact_model, "AtlasRobot.jl's model: k = 500e3, alpha = 0.2, mu = 0.8.");
 
   py::class_<ContactPoint>(m, "ContactPoint", "A point fixed to a body (body frame, [m]).")
       .def(py::init([](std::string name, BodyId body, const Vec3<double>& p) { return ContactPoint{std::move(name), body, p}; }),
@@ -138,7 +137,7 @@ void init_sim(py::module_& m) {
   m.def("stance_feedforward_torque", [](State& s, std::shared_ptr<ContactPy> c) {
     return stance_feedforward_torque(s.get(), c ? c->contact.get() : nullptr);
   }, py::arg("state"), py::arg("contact") = nullptr);
-  m.def("set_atlas_nominal_configuration", [](State& s) { return scenarios::set_atlas_nominal_configuration(s.get()); },
+  m.def("set_atlas_nominal_configuration", [](State& s) { return set_atlas_nominal_configuration(s.get()); },
         py::arg("state"), "AtlasRobot.jl's nominal pose; returns how many of its 12 joints were set.");
   m.def("place_on_ground", [](State& s, ContactPy& c) { place_on_ground(s.get(), *c.contact); },
         py::arg("state"), py::arg("contact"), "Lowers the floating base to the static penetration; v = 0.");

@@ -9,7 +9,6 @@
 #include "robodyn/contact/contact.h"
 #include "robodyn/model/mechanism_builder.h"
 #include "robodyn/model/urdf_mechanism.h"
-#include "robodyn/scenarios/atlas_scene.h"
 
 namespace robodyn {
 namespace {
@@ -124,7 +123,7 @@ TEST(SoftContact, AtlasFootPointsAndNoAllocation) {
     EXPECT_NEAR(p.p_B.z(), -0.07645, 1e-12);  // AtlasRobot.jl's contact height in the foot frame
   }
   EXPECT_EQ(left, 6);
-  SoftContact contact(m, points, {HalfSpace::ground()}, scenarios::atlas_contact_model());
+  SoftContact contact(m, points, {HalfSpace::ground()}, atlas_contact_model());
   EXPECT_EQ(contact.num_states(), 36);
   MechanismState<double> state(m);
   state.resize_s(contact.num_states());

@@ -9,7 +9,7 @@
 #include "robodyn/control/control.h"
 #include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/model/urdf_parser.h"
-#include "robodyn/scenarios/atlas_scene.h"
+#include "robodyn/sim/standing.h"
 
 namespace robodyn::control {
 namespace {
@@ -39,7 +39,7 @@ struct ReachResult {
 
 ReachResult reach_hard(const Mechanism& atlas, bool torque_limits) {
   MechanismState<double> state(atlas);
-  scenarios::set_atlas_nominal_configuration(state);
+  set_atlas_nominal_configuration(state);
   MomentumBasedController qp(atlas, {.torque_limits = torque_limits});
   auto hand = std::make_shared<PointAccelerationTask>(atlas, atlas.find_body("l_hand"), Vec3<double>::Zero());
   hand->set_desired(Vec3<double>(0, 0, 200.0));  // 20 g upward

@@ -12,7 +12,7 @@
 #include "robodyn/common/error.h"
 #include "robodyn/lcm/lcm.h"
 #include "robodyn/model/urdf_mechanism.h"
-#include "robodyn/scenarios/atlas_scene.h"
+#include "robodyn/sim/standing.h"
 
 namespace robodyn::lcm {
 namespace {
@@ -26,7 +26,7 @@ const Mechanism& atlas() {
 void moving_state(MechanismState<double>& state, std::uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1, 1);
-  scenarios::set_atlas_nominal_configuration(state);
+  set_atlas_nominal_configuration(state);
   VecX<double>& q = state.mutable_q();
   Vec4<double> quat(1 + 0.3 * u(rng), 0.3 * u(rng), 0.3 * u(rng), 0.3 * u(rng));
   q.head<4>() = quat.normalized();

@@ -10,7 +10,7 @@
 #include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/model/joint_kinematics.h"
 #include "robodyn/scalars/interval_dynamics.h"
-#include "robodyn/scenarios/atlas_scene.h"
+#include "robodyn/sim/standing.h"
 #include "robodyn/spatial/rotation.h"
 
 namespace robodyn {
@@ -143,7 +143,7 @@ TEST(IntervalDynamics, AcrobotBoxContainsEverySample) {
 TEST(IntervalDynamics, FloatingAtlasBoxContainsEverySample) {
   const Mechanism atlas = mechanism_from_urdf(kModels + "/atlas/atlas.urdf", {.floating = true});
   MechanismState<double> nominal(atlas);
-  scenarios::set_atlas_nominal_configuration(nominal);
+  set_atlas_nominal_configuration(nominal);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   VecX<double> v(atlas.nv()), vdot(atlas.nv());

@@ -4,17 +4,21 @@
 // without the feed-forward sags beyond those 2 cm.
 #include <gtest/gtest.h>
 
-#include "atlas_scene.h"
 #include "robodyn/dynamics/momentum.h"
+#include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/sim/sim.h"
 
 namespace robodyn {
 namespace {
 
-// The scenarios layer's scene, under the names these tests use.
-struct AtlasScene : testing::AtlasScene {
-  const Mechanism& m = mechanism;
-  MechanismState<double>& nominal = state;
+struct AtlasScene {
+  Mechanism m = mechanism_from_urdf(std::string(ROBODYN_MODELS_DIR) + "/atlas/atlas.urdf", {.floating = true});
+  SoftContact contact{m, contact_points_from_collisions(m), {HalfSpace::ground()}, atlas_contact_model()};
+  MechanismState<double> nominal{m};
+  AtlasScene() {
+    EXPECT_EQ(set_atlas_nominal_configuration(nominal), 12);
+    place_on_ground(nominal, contact);
+  }
 };
 
 struct StandingRun {
@@ -43,8 +47,6 @@ StandingRun stand(AtlasScene& scene, PdHoldController& pd, double duration) {
 
 TEST(AtlasStanding, NominalPoseMatchesAtlasRobot) {
   AtlasScene scene;
-  MechanismState<double> fresh(scene.m);
-  EXPECT_EQ(scenarios::set_atlas_nominal_configuration(fresh), 12);  // every named joint exists
   // AtlasRobot.jl: pelvis at 0.85 m puts the feet within 2 cm of the ground; after placing
   // the feet at their static penetration the pelvis is near 0.84–0.86 m and the CoM above 1 m.
   EXPECT_NEAR(scene.nominal.q()[6], 0.85, 0.02);

@@ -7,7 +7,6 @@
 #include "robodyn/dynamics/momentum.h"
 #include "robodyn/model/mechanism_builder.h"
 #include "robodyn/model/urdf_mechanism.h"
-#include "robodyn/scenarios/atlas_scene.h"
 #include "robodyn/sim/sim.h"
 
 namespace robodyn {
@@ -117,10 +116,10 @@ TEST(Events, LimpAtlasStopsWhenItsCentreOfMassFallsBelowHalfAMetre) {
   // Atlas on its 12 foot points with zero torque folds at the knees; only the feet touch the
   // ground, so its CoM drops through 0.5 m. The condition reads the CoM from the state.
   const Mechanism atlas = mechanism_from_urdf(std::string(ROBODYN_MODELS_DIR) + "/atlas/atlas.urdf", {.floating = true});
-  const SoftContact ground(atlas, contact_points_from_collisions(atlas), {HalfSpace::ground()}, scenarios::atlas_contact_model());
+  const SoftContact ground(atlas, contact_points_from_collisions(atlas), {HalfSpace::ground()}, atlas_contact_model());
   for (IntegratorKind kind : {IntegratorKind::rk4, IntegratorKind::dormand_prince}) {
     MechanismState<double> state(atlas);
-    scenarios::set_atlas_nominal_configuration(state);
+    set_atlas_nominal_configuration(state);
     place_on_ground(state, ground);
     SimulationOptions<double> o;
     o.integrator = kind;

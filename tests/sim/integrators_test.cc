@@ -11,7 +11,6 @@
 #include "robodyn/model/mechanism_builder.h"
 #include "robodyn/model/random_mechanism.h"
 #include "robodyn/model/urdf_mechanism.h"
-#include "robodyn/scenarios/atlas_scene.h"
 #include "robodyn/sim/sim.h"
 
 namespace robodyn {
@@ -146,7 +145,7 @@ TEST(MuntheKaas, KeepsQuaternionsUnitWhereRk4Drifts) {
 
 TEST(Integrators, ZeroAllocationPerStepOnAtlasWithContactAndPeriodicControl) {
   const Mechanism m = mechanism_from_urdf(std::string(ROBODYN_MODELS_DIR) + "/atlas/atlas.urdf", {.floating = true});
-  SoftContact contact(m, contact_points_from_collisions(m), {HalfSpace::ground()}, scenarios::atlas_contact_model());
+  SoftContact contact(m, contact_points_from_collisions(m), {HalfSpace::ground()}, atlas_contact_model());
   FunctionController<double> damping([](double, MechanismState<double>& s, VecX<double>& tau) { tau = -s.v(); });
   PeriodicController<double> periodic(1e-2, damping, m.nv());
   for (IntegratorKind kind : {IntegratorKind::rk4, IntegratorKind::munthe_kaas4, IntegratorKind::dormand_prince}) {

@@ -7,7 +7,6 @@
 
 #include "allocation_counter.h"
 #include "robodyn/model/urdf_mechanism.h"
-#include "robodyn/scenarios/atlas_scene.h"
 #include "robodyn/sim/sim.h"
 
 namespace robodyn {
@@ -115,9 +114,9 @@ struct Standing {
 
 Standing stand_ros2(double dt, int reuse, bool controller_jacobian, bool adaptive = false) {
   static const Mechanism m = mechanism_from_urdf(std::string(ROBODYN_MODELS_DIR) + "/atlas/atlas.urdf", {.floating = true});
-  static const SoftContact contact(m, contact_points_from_collisions(m), {HalfSpace::ground()}, scenarios::atlas_contact_model());
+  static const SoftContact contact(m, contact_points_from_collisions(m), {HalfSpace::ground()}, atlas_contact_model());
   MechanismState<double> state(m);
-  scenarios::set_atlas_nominal_configuration(state);
+  set_atlas_nominal_configuration(state);
   place_on_ground(state, contact);
   PdHoldController pd = make_pd_hold(state, &contact);
   state.resize_s(contact.num_states());

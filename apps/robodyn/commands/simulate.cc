@@ -13,7 +13,6 @@
 #include "apps/robodyn/command_registry.h"
 #include "robodyn/dynamics/momentum.h"
 #include "robodyn/model/urdf_mechanism.h"
-#include "robodyn/scenarios/atlas_scene.h"
 #include "robodyn/sim/sim.h"
 #include "robodyn/viz/mechanism_visualizer.h"
 
@@ -56,10 +55,10 @@ void run_simulate(const SimulateOptions& o) {
     auto points = contact_points_from_collisions(m);
     if (points.empty())
       throw Error(o.urdf + ": --ground needs contact points, but the model has no zero-radius collision spheres");
-    contact.emplace(m, std::move(points), std::vector<HalfSpace>{HalfSpace::ground()}, scenarios::atlas_contact_model());
+    contact.emplace(m, std::move(points), std::vector<HalfSpace>{HalfSpace::ground()}, atlas_contact_model());
   }
   MechanismState<double> state(m);
-  const int atlas_joints = scenarios::set_atlas_nominal_configuration(state);
+  const int atlas_joints = set_atlas_nominal_configuration(state);
   if (atlas_joints == 0) state.set_zero();
   if (contact) {
     state.resize_s(contact->num_states());

@@ -13,7 +13,7 @@
 #include "apps/robodyn/command_registry.h"
 #include "robodyn/dynamics/mechanism_state.h"
 #include "robodyn/model/urdf_mechanism.h"
-#include "robodyn/scenarios/atlas_scene.h"
+#include "robodyn/sim/standing.h"
 #include "robodyn/viz/mechanism_visualizer.h"
 
 namespace {
@@ -33,7 +33,7 @@ void run_view(const ViewOptions& o) {
   const robodyn::Mechanism m = robodyn::mechanism_from_urdf(o.urdf, {.floating = o.floating});
   robodyn::MechanismState<double> state(m);
   // Atlas (joints named as AtlasRobot.jl's) gets its nominal stance; other robots stay at zero.
-  if (robodyn::scenarios::set_atlas_nominal_configuration(state) == 0) state.set_zero();
+  if (robodyn::set_atlas_nominal_configuration(state) == 0) state.set_zero();
   if (o.floating) state.mutable_q()[6] = o.height;
   std::mutex mutex;
   viz::VisualizerOptions vo;

@@ -1,7 +1,7 @@
 // The contact module's map (DESIGN §12).
 //
 // Laws:        HuntCrossleyModel (normal), ViscoelasticCoulombModel (friction),
-//              SoftContactModel (Atlas's: scenarios/atlas_scene.h).
+//              SoftContactModel, atlas_contact_model().
 // Geometry:    HalfSpace (ground, inclined), ContactPoint, contact_points_from_collisions.
 // Evaluation:  SoftContact::compute(state, wrenches, sdot) — per-body world wrenches and the
 //              friction-state rate, no allocation; SoftContact::reset_separated_states.

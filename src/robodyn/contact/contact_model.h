@@ -30,4 +30,10 @@ struct SoftContactModel {
   ViscoelasticCoulombModel friction;
 };
 
+/// The model AtlasRobot.jl uses (and the paper's Atlas simulations): k = 500e3, α = 0.2,
+/// μ = 0.8, k_f = 20e3, b = 100.
+inline SoftContactModel atlas_contact_model() {
+  return {{.k = 500e3, .alpha = 0.2, .n = 1.5}, {.mu = 0.8, .k = 20e3, .b = 100.0}};
+}
+
 }  // namespace robodyn

@@ -1,5 +1,6 @@
-// Control-cycle statistics: every sample [µs] is kept (the vector is reserved up front, so
-// adding does not allocate in the control loop); the summary sorts a copy at the end.
+// Control-cycle statistics: every sample [µs] is kept (the vector is reserved up front and
+// its pages touched, so adding neither allocates in the control loop nor grows the resident
+// memory of a long run); the summary sorts a copy at the end.
 #pragma once
 
 #include <cstddef>
@@ -15,7 +16,11 @@ struct CycleSummary {
 
 class CycleStats {
  public:
-  void reserve(long n) { samples_.reserve(static_cast<std::size_t>(n)); }
+  /// Room for n samples, written once now so the pages are resident from the start.
+  void reserve(long n) {
+    samples_.assign(static_cast<std::size_t>(n > 0 ? n : 0), 0.0);
+    samples_.clear();
+  }
   void add(double us) { samples_.push_back(us); }
   long count() const { return static_cast<long>(samples_.size()); }
   const std::vector<double>& samples() const { return samples_; }

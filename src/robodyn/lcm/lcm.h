@@ -6,12 +6,14 @@
 //              command's full control law), utime_from_seconds.
 // Transport:   LcmTransport — an explicit URL (never the default), raw subscriptions, handle
 //              with timeout.
-// Protocol:    SimulatorLink (simulator side: publish state, wait for its command, watchdog,
-//              control-cycle times), ControllerNode (controller side), channel names,
-//              CycleStats.
+// Decoding:    decode_bounded — lengths checked before the generated decoders allocate.
+// Protocol:    SimulatorLink (simulator side: real time on the wall clock or lock step; the
+//              commands it refuses; losing the controller to a local law), ControllerNode
+//              (controller side: newest state first, typed stop), channel names, CycleStats.
 // Network:     PrivateMulticastNetwork — a network namespace with only lo, set up for udpm.
 #pragma once
 
+#include "robodyn/lcm/bounded_decode.h"
 #include "robodyn/lcm/channels.h"
 #include "robodyn/lcm/controller_node.h"
 #include "robodyn/lcm/conversions.h"

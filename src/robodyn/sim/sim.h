@@ -6,7 +6,7 @@
 //               Rosenbrock2Integrator (stiff, autodiff Jacobian);
 //               make_integrator(kind, ode, options), integrator_kind_from_name.
 // Standing:     PdHoldController, make_pd_hold (PD + stance feed-forward),
-//               place_on_ground, StandingMonitor (Atlas's stance: scenarios/atlas_scene.h).
+//               set_atlas_nominal_configuration, place_on_ground.
 // Simulation:   simulate(state, final_time, controller, options) → SimulationResult
 //               (Trajectory t, q, v, s; status and message; steps; wall time).
 // Recording:    TrajectoryWriter, write_trajectory, read_trajectory (CSV / JSON lines).

@@ -1,12 +1,34 @@
-// Ground placement and standing figures (standing.h).
+// Atlas's nominal pose and ground placement (standing.h).
 #include "robodyn/sim/standing.h"
 
 #include <cmath>
+#include <numbers>
 
 #include "robodyn/common/error.h"
 #include "robodyn/dynamics/momentum.h"
 
 namespace robodyn {
+
+int set_atlas_nominal_configuration(MechanismState<double>& state) {
+  const Mechanism& m = state.mechanism();
+  state.set_zero();
+  const std::pair<const char*, double> nominal[] = {
+      {"l_leg_kny", 1.1},   {"r_leg_kny", 1.1},   {"l_leg_hpy", -0.55},          {"r_leg_hpy", -0.55},
+      {"l_leg_aky", -0.55}, {"r_leg_aky", -0.55}, {"l_arm_shx", -1.2},           {"r_arm_shx", 1.2},
+      {"l_arm_ely", std::numbers::pi / 2},        {"r_arm_ely", std::numbers::pi / 2},
+      {"l_arm_elx", 0.2},   {"r_arm_elx", -0.2}};
+  int found = 0;
+  VecX<double>& q = state.mutable_q();
+  for (const auto& [name, value] : nominal)
+    for (const Joint& j : m.joints())
+      if (j.name == name && j.nq == 1) {
+        q[j.q_index] = value;
+        ++found;
+      }
+  for (const Joint& j : m.joints())
+    if (j.type == JointType::floating && j.parent == 0) q[j.q_index + 6] = 0.85;
+  return found;
+}
 
 Eigen::Matrix3Xd contact_point_positions(MechanismState<double>& state, const SoftContact& contact) {
   Eigen::Matrix3Xd p(3, contact.points().size());

@@ -1,6 +1,5 @@
-// Standing set-ups: placing a robot's contact points on the ground at their static
-// penetration, and the running figures of a standing run. (Atlas's nominal pose is in
-// scenarios/atlas_scene.h.)
+// Standing set-ups: AtlasRobot.jl's nominal pose (setnominal!) and placing a robot's contact
+// points on the ground at their static penetration.
 #pragma once
 
 #include <vector>
@@ -8,6 +7,12 @@
 #include "robodyn/contact/soft_contact.h"
 
 namespace robodyn {
+
+/// AtlasRobot.jl's setnominal!: zero configuration; knees *_leg_kny 1.1, hip and ankle pitch
+/// *_leg_hpy, *_leg_aky −0.55; l_arm_shx −1.2, r_arm_shx 1.2; elbows *_arm_ely π/2,
+/// l_arm_elx 0.2, r_arm_elx −0.2; floating base at identity and z = 0.85. Joints the model
+/// lacks are skipped; returns how many of the 12 named joints were set.
+int set_atlas_nominal_configuration(MechanismState<double>& state);
 
 /// Moves the floating base vertically so the lowest contact point sits at the static
 /// penetration z with k zⁿ = m g / (points at that height) against the ground z = 0; v = 0.
