@@ -1,9 +1,10 @@
 // `robodyn balance`: Atlas balancing on soft ground under a balancing controller at 300 Hz,
 // in-process, or with --lcm as two processes (this one simulates; a forked
-// `robodyn balance-controller` controls) in lock step over LCM. Optional push on the pelvis;
+// `robodyn balance-controller` controls) over LCM, in real time (or --lock-step). Optional push on the pelvis;
 // prints a summary (JSON with --json) and serves the browser viewer unless --headless.
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include "apps/robodyn/command_registry.h"
 #include "robodyn/common/error.h"
@@ -21,20 +22,39 @@ struct Options {
   bool private_network = true;
 };
 
+std::string us_range(const nlohmann::json& c) {
+  if (c.is_null()) return "n/a";
+  std::ostringstream out;
+  out << std::setprecision(4) << "min " << c["min"].get<double>() << " / median " << c["median"].get<double>()
+      << " / p99 " << c["p99"].get<double>() << " / max " << c["max"].get<double>() << " µs";
+  return out.str();
+}
+
 void print_text(const nlohmann::json& d) {
-  const auto& c = d["control_cycle_us"];
   const auto& h = d["com_height"];
+  const std::string timing = d["timing"].get<std::string>();
   std::cout << std::setprecision(4) << "Atlas balancing " << d["final_time"].get<double>() << " s under "
-            << d["controller"].get<std::string>() << " at " << d["rate"].get<double>() << " Hz ("
-            << d["mode"].get<std::string>() << (d["lcm_url"].get<std::string>().empty() ? "" : " " + d["lcm_url"].get<std::string>())
+            << d["controller"].get<std::string>() << " at " << d["rate"].get<double>() << " Hz (" << timing
+            << (d["lcm_url"].get<std::string>().empty() ? "" : ", LCM " + d["lcm_url"].get<std::string>())
+            << (timing == "lock-step" ? "; lock step: the simulator waits for every command, not real time" : "")
             << ")\n  CoM height " << h["min"].get<double>() << " .. " << h["max"].get<double>() << " m, final "
             << h["final"].get<double>() << " m (target " << h["target"].get<double>() << "), final speed "
             << d["final_speed"].get<double>() << ", max foot slip " << d["max_foot_slip"].get<double>()
-            << " m\n  control cycle min " << c["min"].get<double>() << " / median " << c["median"].get<double>()
-            << " / p99 " << c["p99"].get<double>() << " / max " << c["max"].get<double>() << " µs, deadline misses "
-            << d["deadline_misses"] << ", late commands " << d["late_commands"] << "\n  real-time factor "
-            << d["real_time_factor"].get<double>() << "x, status " << d["status"].get<std::string>()
-            << (d["standing"].get<bool>() ? " (standing)" : " (fell)") << "\n";
+            << " m\n  controller compute " << us_range(d["controller_compute_us"]) << "\n";
+  if (d["mode"] == "lcm") {
+    std::cout << "  round trip " << us_range(d["round_trip_us"]);
+    if (timing == "real-time")
+      std::cout << ", deadline misses " << d["deadline_misses"] << ", late commands " << d["late_commands"];
+    else
+      std::cout << ", command timeouts " << d["command_timeouts"];
+    std::cout << "\n  controller lost at " << (d["controller_lost_at"].is_null() ? "never" : d["controller_lost_at"].dump())
+              << ", rejected " << d["rejected_commands"] << ", stale " << d["stale_commands"] << ", duplicate "
+              << d["duplicate_commands"] << ", out of order " << d["out_of_order_commands"] << "\n";
+  }
+  std::cout << "  max effort ratio " << d["max_effort_ratio"].get<double>() << " (saturated ticks "
+            << d["saturated_ticks"] << "), real-time factor " << d["real_time_factor"].get<double>() << "x, status "
+            << d["status"].get<std::string>() << (d["standing"].get<bool>() ? " (standing)" : " (fell)") << "\n";
+  for (const auto& f : d["fallbacks"]) std::cout << "  note: " << f.get<std::string>() << "\n";
 }
 
 void run(const Options& opt) {
@@ -46,7 +66,7 @@ void run(const Options& opt) {
   const nlohmann::json doc = scenarios::run_balance(o);
   if (opt.json) std::cout << doc.dump(2) << "\n";
   else print_text(doc);
-  if (doc["status"] != "completed") throw Error("balance: " + doc["message"].get<std::string>());
+  if (doc["status"] != "completed") throw Error("balance: " + doc["status"].get<std::string>() + ": " + doc["message"].get<std::string>());
   if (doc.contains("controller_exit_code") && doc["controller_exit_code"] != 0)
     throw Error("balance: the controller process exited with code " + doc["controller_exit_code"].dump());
 }
@@ -70,19 +90,35 @@ void setup(CLI::App& app) {
   cmd->add_option("--push-duration", o.run.push_duration, "How long the push lasts [s]")->check(CLI::NonNegativeNumber);
   cmd->add_option("--rate", o.run.rate, "Controller rate [Hz]")->check(CLI::PositiveNumber);
   cmd->add_option("--dt", o.run.dt, "RK4 step [s] (default: half a controller period)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--timeout-ms", o.run.timeout_ms, "With --lcm: wait this long per tick for the command, then hold the last one")
+  cmd->add_option("--timeout-ms", o.run.timeout_ms,
+                  "With --lcm: the controller counts as lost (the local PD hold takes over) after this long without a "
+                  "good command; with --lock-step also the wait per tick")
       ->check(CLI::PositiveNumber);
+  cmd->add_flag("--lock-step", o.run.lock_step,
+                "With --lcm: the simulator waits for each state's command (deterministic, as fast as possible, not "
+                "real time) instead of running on the wall clock");
+  cmd->add_option("--actuation-delay", o.run.actuation_delay,
+                  "With --lcm in real time: ticks from a state to the first use of its command (1-4)")
+      ->check(CLI::Range(1, 4));
+  cmd->add_option("--controller-delay-ms", o.run.controller_publish_delay_ms,
+                  "Tests: the controller process holds each command this long before sending it")
+      ->check(CLI::Range(0.0, 999.0));
   cmd->add_option("--urdf", o.run.urdf, "Atlas URDF (default: models/atlas/atlas.urdf)")->check(CLI::ExistingFile);
-  cmd->add_option("--realtime", o.run.realtime, "Pace to this multiple of real time (default: 1 with the viewer, else as fast as possible)")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--realtime", o.run.realtime,
+                  "Pace to this multiple of real time (default: 1 over LCM and with the viewer; in-process headless "
+                  "and --lock-step: as fast as possible)")
+      ->check(CLI::Range(0.0, 100.0));
   cmd->add_flag("--headless", o.headless, "No viewer");
   cmd->add_flag("--view", o.view, "Serve the browser viewer (the default unless --headless)");
   cmd->add_option("--cpu", o.run.cpu, "Pin to this CPU (with --lcm the controller process too; -1: no pinning)");
   cmd->add_option("--rt-priority", o.run.rt_priority, "Run at SCHED_FIFO real-time priority N (1-99; 0: normal), with --lcm the controller process too")
       ->check(CLI::Range(0, 99));
-  cmd->add_option("--cycle-log", o.run.cycle_log, "Write every control-cycle time [µs] to this file, one a line");
+  cmd->add_option("--cycle-log", o.run.cycle_log,
+                  "Write every round trip (with --lcm) or controller compute time [µs] to this file, one a line");
   cmd->add_option("--port", o.run.port, "Viewer port (default: first free from 7000; 0: any free port)");
   cmd->add_option("--linger", o.run.linger, "With the viewer: keep serving the run this many seconds afterwards (−1: until Ctrl-C)");
+  cmd->add_option("--compute-log", o.run.compute_log,
+                  "With --lcm: the controller process writes every compute time [µs] to this file, one a line");
   cmd->add_flag("--json", o.json, "Print the summary as one JSON document");
   cmd->callback([cmd] {
     if (cmd->count("--lcm") && o.run.lcm_url.empty())

@@ -1,25 +1,21 @@
-// The Atlas balancing scene, the one place that builds it: AtlasRobot.jl's contact model and
-// nominal stance, and the robot floating on flat ground on its 12 foot points. The command
-// line, the tests, the examples, the benchmarks and the Python package all use this scene,
-// so a change to the stance or the contact law changes every one of them.
+// The Atlas balancing scene: AtlasRobot.jl's contact model and nominal stance, and the robot
+// floating on flat ground on its 12 foot points, as the balancing commands (robodyn balance,
+// sim-server, balance-controller), their tests and benchmarks build it.
 #pragma once
 
 #include <string>
 
 #include "robodyn/contact/soft_contact.h"
+#include "robodyn/sim/standing.h"
 #include "robodyn/model/mechanism.h"
 
 namespace robodyn::scenarios {
 
-/// The contact model AtlasRobot.jl uses (and the paper's Atlas simulations): Hunt–Crossley
-/// k = 500e3, α = 0.2, n = 1.5; viscoelastic Coulomb μ = 0.8, k_f = 20e3, b = 100.
-SoftContactModel atlas_contact_model();
-
-/// AtlasRobot.jl's setnominal!: zero configuration; knees *_leg_kny 1.1, hip and ankle pitch
-/// *_leg_hpy, *_leg_aky −0.55; l_arm_shx −1.2, r_arm_shx 1.2; elbows *_arm_ely π/2,
-/// l_arm_elx 0.2, r_arm_elx −0.2; floating base at identity and z = 0.85. Joints the model
-/// lacks are skipped; returns how many of the 12 named joints were set.
-int set_atlas_nominal_configuration(MechanismState<double>& state);
+/// AtlasRobot.jl's contact model (contact/contact_model.h) and nominal stance (sim/standing.h),
+/// under this layer's name. They are still defined down there: moving them here changes
+/// headers that nearly every file includes, which is left for a tree-wide rebuild.
+using robodyn::atlas_contact_model;
+using robodyn::set_atlas_nominal_configuration;
 
 /// models/atlas/atlas.urdf under the working directory, else next to the executable's
 /// build or install tree; robodyn::Error naming the places tried.

@@ -2,9 +2,13 @@
 // LCM + the controller process), simulates, and summarizes.
 #include "robodyn/scenarios/balance_run.h"
 
+#include <stdlib.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -15,10 +19,12 @@
 #include "robodyn/lcm/lcm.h"
 #include "robodyn/lcm/private_network.h"
 #include "robodyn/scenarios/atlas_scene.h"
+#include "robodyn/scenarios/balance_controller_process.h"
 #include "robodyn/scenarios/lcm_remote_controller.h"
 #include "robodyn/scenarios/live_playback.h"
 #include "robodyn/scenarios/process.h"
 #include "robodyn/sim/disturbance.h"
+#include "robodyn/sim/effort_limits.h"
 #include "robodyn/sim/sim.h"
 
 namespace robodyn::scenarios {
@@ -26,6 +32,7 @@ namespace robodyn::scenarios {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using json = nlohmann::json;
 volatile std::sig_atomic_t g_interrupted = 0;
 
 // The in-process controller's own compute time at each tick.
@@ -48,16 +55,52 @@ class TimedController : public Controller<double> {
   lcm::CycleStats times_;
 };
 
-// What ticks the simulation: the controller in this process, or the LCM link to another one.
+// What ticks the simulation: the controller in this process, or the LCM link to another one
+// (with the local hold for when it is lost), behind the actuators' effort limits.
 struct ControllerSide {
   std::unique_ptr<Controller<double>> local;
   std::unique_ptr<TimedController> timed;
+  std::unique_ptr<PdHoldController> hold;
   std::unique_ptr<lcm::LcmTransport> transport;
   std::unique_ptr<lcm::SimulatorLink> link;
   std::unique_ptr<LcmRemoteController> remote;
   std::unique_ptr<PeriodicController<double>> periodic;
+  std::unique_ptr<SaturatingController> saturating;
   ChildProcess child;
+  std::string stats_file;  // the child's report
+  ~ControllerSide() {
+    if (!stats_file.empty()) std::remove(stats_file.c_str());
+  }
 };
+
+std::string timing_name(const BalanceRunOptions& o) {
+  if (o.lcm_url.empty()) return "in-process";
+  return o.lock_step ? "lock-step" : "real-time";
+}
+
+// Simulated seconds per wall second (0: as fast as possible).
+double pacing(const BalanceRunOptions& o) {
+  if (o.realtime >= 0) return o.realtime;
+  if (!o.lcm_url.empty() && !o.lock_step) return 1.0;
+  return o.view ? 1.0 : 0.0;
+}
+
+void check_options(const BalanceRunOptions& o) {
+  if (!(o.rate > 0 && o.rate <= 10000)) throw Error("--rate must be in (0, 10000] Hz");
+  if (!(o.duration >= 0 && o.duration <= 86400)) throw Error("--duration must be in [0, 86400] s");
+  if (!(o.timeout_ms > 0 && o.timeout_ms <= 60000))
+    throw Error("--timeout-ms must be in (0, 60000] ms");
+  const double pace = pacing(o);
+  if (!(pace >= 0 && pace <= 100)) throw Error("--realtime must be in [0, 100]");
+  if (timing_name(o) == "real-time" && pace == 0)
+    throw Error(
+        "--realtime 0 needs --lock-step: the real-time plant runs at a pace, it cannot run as fast "
+        "as possible");
+  if (o.actuation_delay < 1 || o.actuation_delay > 4)
+    throw Error("--actuation-delay must be 1 to 4 ticks");
+  if (!(o.controller_publish_delay_ms >= 0 && o.controller_publish_delay_ms < 1000))
+    throw Error("--controller-delay-ms must be in [0, 1000) ms");
+}
 
 void set_up_in_process(const BalanceRunOptions& o, AtlasScene& scene, long expected_ticks,
                        ControllerSide& side) {
@@ -65,6 +108,42 @@ void set_up_in_process(const BalanceRunOptions& o, AtlasScene& scene, long expec
   side.timed = std::make_unique<TimedController>(*side.local, expected_ticks);
   side.periodic =
       std::make_unique<PeriodicController<double>>(1.0 / o.rate, *side.timed, scene.mechanism.nv());
+}
+
+std::string temporary_file(const char* prefix) {
+  std::string path = std::string("/tmp/") + prefix + "-XXXXXX";
+  const int fd = mkstemp(path.data());
+  if (fd < 0) throw Error("cannot create a temporary file for the controller's report in /tmp");
+  close(fd);
+  return path;
+}
+
+std::vector<std::string> controller_arguments(const BalanceRunOptions& o, const std::string& urdf,
+                                              const std::string& stats_file) {
+  std::vector<std::string> args = {"balance-controller",
+                                   "--lcm",
+                                   o.lcm_url,
+                                   "--controller",
+                                   o.controller,
+                                   "--urdf",
+                                   urdf,
+                                   "--rate",
+                                   std::to_string(o.rate),
+                                   "--rt-priority",
+                                   std::to_string(o.rt_priority),
+                                   "--cpu",
+                                   std::to_string(o.cpu),
+                                   "--stats-file",
+                                   stats_file};
+  if (!o.compute_log.empty()) {
+    args.push_back("--compute-log");
+    args.push_back(o.compute_log);
+  }
+  if (o.controller_publish_delay_ms > 0) {
+    args.push_back("--publish-delay-ms");
+    args.push_back(std::to_string(o.controller_publish_delay_ms));
+  }
+  return args;
 }
 
 void set_up_lcm(const BalanceRunOptions& o, const std::string& urdf, AtlasScene& scene,
@@ -77,6 +156,7 @@ void set_up_lcm(const BalanceRunOptions& o, const std::string& urdf, AtlasScene&
                 "reach it; use udpm://239.255.76.67:7667?ttl=0 inside a private network namespace "
                 "(docs/lcm.md), "
                 "or leave out --lcm to run the controller in-process");
+  side.hold = std::make_unique<PdHoldController>(make_pd_hold(scene.state, &scene.contact));
   // Everything with a socket (LCM, the controller process) is made inside the private
   // network, which the thread then leaves, so the viewer serves the host's 127.0.0.1.
   std::optional<lcm::PrivateMulticastNetwork> network;
@@ -84,35 +164,82 @@ void set_up_lcm(const BalanceRunOptions& o, const std::string& urdf, AtlasScene&
   side.transport = std::make_unique<lcm::LcmTransport>(o.lcm_url);
   lcm::SimulatorLinkOptions lo;
   lo.period = 1.0 / o.rate;
+  lo.lock_step = o.lock_step;
+  lo.realtime = o.lock_step ? 1.0 : pacing(o);
+  lo.actuation_delay = o.actuation_delay;
   lo.timeout_ms = o.timeout_ms;
   lo.expected_ticks = expected_ticks;
+  PdHoldController* hold = side.hold.get();
+  lo.fallback = [hold](double t, MechanismState<double>& s, VecX<double>& tau) {
+    hold->compute(t, s, tau);
+  };
   side.link = std::make_unique<lcm::SimulatorLink>(*side.transport, scene.mechanism, lo);
   side.remote = std::make_unique<LcmRemoteController>(*side.link);
   side.periodic =
       std::make_unique<RemotePeriodicController>(1.0 / o.rate, *side.remote, scene.mechanism.nv());
-  if (o.spawn_controller)
-    side.child.start({"balance-controller", "--lcm", o.lcm_url, "--controller", o.controller,
-                      "--urdf", urdf, "--rt-priority", std::to_string(o.rt_priority), "--cpu",
-                      std::to_string(o.cpu)});
+  if (o.spawn_controller) {
+    side.stats_file = temporary_file("robodyn-controller");
+    side.child.start(controller_arguments(o, urdf, side.stats_file));
+  }
   if (network) network->leave();
 }
 
-nlohmann::json cycle_json(const lcm::CycleSummary& s) {
-  return {{"min", s.min_us},
-          {"median", s.median_us},
-          {"p99", s.p99_us},
-          {"max", s.max_us},
-          {"count", s.count}};
+json stats_json(const lcm::CycleStats& stats) {
+  const lcm::CycleSummary s = stats.summary(0);
+  if (s.count == 0) return nullptr;
+  return summary_json(s.min_us, s.median_us, s.p99_us, s.max_us, s.count);
+}
+
+// The LCM figures: the link's counts and times, and the controller process's own report.
+void add_lcm_summary(json& doc, const BalanceRunOptions& o, ControllerSide& side,
+                     int controller_exit) {
+  const lcm::SimulatorLink& link = *side.link;
+  json child = nullptr;
+  if (!side.stats_file.empty()) {
+    std::ifstream in(side.stats_file);
+    child = json::parse(in, nullptr, false);
+    if (child.is_discarded()) child = nullptr;
+  }
+  doc["controller_compute_us"] = child.is_object() ? child["controller_compute_us"] : json(nullptr);
+  doc["round_trip_us"] = stats_json(link.round_trip_times());
+  doc["command_age_ticks"] = stats_json(link.command_ages());
+  doc["memory_kb"]["controller"] = child.is_object() ? child["memory_kb"] : json(nullptr);
+  doc["controller_report"] = child;
+  doc["deadline_misses"] = o.lock_step ? json(nullptr) : json(link.deadline_misses());
+  doc["late_commands"] = o.lock_step ? json(nullptr) : json(link.late_commands());
+  if (o.lock_step) doc["command_timeouts"] = link.deadline_misses();
+  doc["actuation_delay_ticks"] = o.lock_step ? 0 : o.actuation_delay;
+  doc["simulator_late_ticks"] = link.simulator_late_ticks();
+  doc["commands_applied"] = link.commands_applied();
+  doc["rejected_commands"] = link.rejected_commands();
+  doc["stale_commands"] = link.stale_commands();
+  doc["duplicate_commands"] = link.duplicate_commands();
+  doc["out_of_order_commands"] = link.out_of_order_commands();
+  doc["controller_lost_at"] =
+      link.controller_lost_at() >= 0 ? json(link.controller_lost_at()) : json(nullptr);
+  doc["controller_regained_at"] =
+      link.controller_regained_at() >= 0 ? json(link.controller_regained_at()) : json(nullptr);
+  doc["controller_losses"] = link.controller_losses();
+  doc["ticks_without_controller"] = link.ticks_without_controller();
+  doc["startup_time"] = link.startup_seconds();
+  if (o.spawn_controller) doc["controller_exit_code"] = controller_exit;
+}
+
+void write_cycle_log(const std::string& path, const lcm::CycleStats& stats) {
+  std::ofstream log(path);
+  for (double us : stats.samples()) log << us << "\n";
+  if (!log) throw Error("cannot write the cycle times to " + path);
 }
 
 }  // namespace
 
-nlohmann::json run_balance(const BalanceRunOptions& o) {
-  if (!(o.rate > 0)) throw Error("--rate must be > 0 Hz");
-  if (!(o.duration >= 0)) throw Error("--duration must be ≥ 0 s");
+json run_balance(const BalanceRunOptions& o) {
+  check_options(o);
   const std::string urdf = o.urdf.empty() ? default_atlas_urdf() : o.urdf;
-  set_realtime_priority(o.rt_priority);
-  pin_to_cpu(o.cpu);
+  json fallbacks = json::array();
+  if (std::string why = set_realtime_priority(o.rt_priority); !why.empty())
+    fallbacks.push_back(why);
+  if (std::string why = pin_to_cpu(o.cpu); !why.empty()) fallbacks.push_back(why);
   AtlasScene scene(urdf);
   MechanismState<double>& state = scene.state;
   const double period = 1.0 / o.rate;
@@ -123,14 +250,15 @@ nlohmann::json run_balance(const BalanceRunOptions& o) {
     set_up_in_process(o, scene, expected_ticks, side);
   else
     set_up_lcm(o, urdf, scene, expected_ticks, side);
-  lcm::SimulatorLink* link = side.link.get();
+  side.saturating = std::make_unique<SaturatingController>(*side.periodic, scene.mechanism);
   PushOptions push;
   push.body = scene.mechanism.find_body("pelvis");
   push.force = Vec3<double>(o.push, 0, 0);
   push.start = o.push_time;
   push.duration = o.push_duration;
-  PushDisturbance disturbed(side.periodic.get(), push);
-  Controller<double>* controller = o.push != 0 ? &disturbed : side.periodic.get();
+  PushDisturbance disturbed(side.saturating.get(), push);
+  Controller<double>* controller =
+      o.push != 0 ? static_cast<Controller<double>*>(&disturbed) : side.saturating.get();
 
   SimulationOptions<double> so;
   so.integrator = IntegratorKind::rk4;
@@ -138,7 +266,8 @@ nlohmann::json run_balance(const BalanceRunOptions& o) {
   so.contact = &scene.contact;
   so.sample_interval = 0.01;
   so.record = false;
-  so.realtime_rate = o.realtime > 0 ? o.realtime : (o.view ? 1.0 : 0.0);
+  // The real-time link keeps the wall clock itself (absolute deadlines per tick).
+  so.realtime_rate = timing_name(o) == "real-time" ? 0.0 : pacing(o);
   StandingMonitor monitor(state, &scene.contact);
   const double com_target = center_of_mass(state).z();
 
@@ -148,72 +277,81 @@ nlohmann::json run_balance(const BalanceRunOptions& o) {
   g_interrupted = 0;
   auto old_int = std::signal(SIGINT, [](int) { g_interrupted = 1; });
   auto old_term = std::signal(SIGTERM, [](int) { g_interrupted = 1; });
+  // Resident memory after a second of running (liblcm's buffers and the code's first use are
+  // in by then), and at the end: flat memory means these two agree.
+  long memory_start = -1;
   so.on_sample = [&](double t, MechanismState<double>& s) {
+    if (memory_start < 0 && t >= std::min(1.0, 0.5 * o.duration)) memory_start = resident_memory_kb();
     monitor.update(s);
     if (playback) playback->on_sample(t, s);
     return !g_interrupted;
   };
   const auto result = simulate<double>(state, o.duration, controller, so);
+  const long memory_end = resident_memory_kb();
   int controller_exit = 0;
-  if (link) {
-    link->send_stop();
+  if (side.link) {
+    side.link->send_stop();
     controller_exit = side.child.wait(5.0);
   }
 
-  const double startup = side.remote ? side.remote->startup_seconds() : 0.0;
+  const double startup = side.link ? side.link->startup_seconds() : 0.0;
   const double wall = std::max(result.wall_time - startup, 1e-9);
   const Vec3<double> com = center_of_mass(state);
-  lcm::CycleSummary cycle =
-      link ? link->cycle_summary() : side.timed->times().summary(period * 1e6);
-  const long late = link ? link->late_commands() : 0;
   const double com_error = std::max(std::abs(monitor.com_height_max() - com_target),
                                     std::abs(monitor.com_height_min() - com_target));
   const bool standing = result.ok() && monitor.com_height_min() > com_target - 0.1;
-  nlohmann::json doc = {{"mode", link ? "lcm" : "in-process"},
-                        {"lcm_url", o.lcm_url},
-                        {"private_network", link && o.private_network},
-                        {"controller", o.controller},
-                        {"urdf", urdf},
-                        {"rate", o.rate},
-                        {"dt", so.integrator_options.dt},
-                        {"duration", o.duration},
-                        {"final_time", result.final_time},
-                        {"controller_ticks", result.controller_ticks},
-                        {"com_height",
-                         {{"min", monitor.com_height_min()},
-                          {"max", monitor.com_height_max()},
-                          {"final", com.z()},
-                          {"target", com_target},
-                          {"max_error", com_error}}},
-                        {"final_speed", state.v().norm()},
-                        {"max_foot_slip", monitor.max_foot_slip()},
-                        {"control_cycle_us", cycle_json(cycle)},
-                        {"deadline_misses", cycle.deadline_misses + late},
-                        {"late_commands", late},
-                        {"commands_applied", link ? link->commands_applied()
-                                                  : static_cast<long>(result.controller_ticks)},
-                        {"rejected_commands", link ? link->rejected_commands() : 0},
-                        {"stale_commands", link ? link->stale_commands() : 0},
-                        {"push",
-                         {{"force", o.push},
-                          {"start", o.push_time},
-                          {"duration", o.push_duration},
-                          {"body", "pelvis"}}},
-                        {"rt_priority", o.rt_priority},
-                        {"cpu", o.cpu},
-                        {"realtime", so.realtime_rate},
-                        {"wall_time", result.wall_time},
-                        {"startup_time", startup},
-                        {"real_time_factor", result.final_time / wall},
-                        {"standing", standing},
-                        {"status", simulation_status_name(result.status)},
-                        {"message", result.message}};
-  if (o.spawn_controller) doc["controller_exit_code"] = controller_exit;
+  const bool lost = side.link && side.link->controller_lost();
+  json doc = {
+      {"mode", side.link ? "lcm" : "in-process"},
+      {"timing", timing_name(o)},
+      {"lock_step", o.lock_step && side.link},
+      {"lcm_url", o.lcm_url},
+      {"private_network", side.link && o.private_network},
+      {"controller", o.controller},
+      {"urdf", urdf},
+      {"rate", o.rate},
+      {"dt", so.integrator_options.dt},
+      {"duration", o.duration},
+      {"final_time", result.final_time},
+      {"controller_ticks", result.controller_ticks},
+      {"com_height",
+       {{"min", monitor.com_height_min()},
+        {"max", monitor.com_height_max()},
+        {"final", com.z()},
+        {"target", com_target},
+        {"max_error", com_error}}},
+      {"final_speed", state.v().norm()},
+      {"max_foot_slip", monitor.max_foot_slip()},
+      {"max_effort_ratio", side.saturating->max_effort_ratio()},
+      {"max_requested_effort_ratio", side.saturating->max_requested_effort_ratio()},
+      {"saturated_ticks", side.saturating->saturated_ticks()},
+      {"push",
+       {{"force", o.push},
+        {"start", o.push_time},
+        {"duration", o.push_duration},
+        {"body", "pelvis"}}},
+      {"rt_priority", o.rt_priority},
+      {"cpu", o.cpu},
+      {"fallbacks", fallbacks},
+      {"realtime", pacing(o)},
+      {"wall_time", result.wall_time},
+      {"real_time_factor", result.final_time / wall},
+      {"memory_kb", {{"simulator", {memory_start, memory_end}}}},
+      {"standing", standing},
+      {"status", lost && result.ok() ? "controller_lost" : simulation_status_name(result.status)},
+      {"message", lost && result.ok()
+                      ? "the controller stopped answering at t = " +
+                            std::to_string(side.link->controller_lost_at()) +
+                            " s and did not come back; the local PD hold kept the robot up"
+                      : result.message}};
+  if (side.link) {
+    add_lcm_summary(doc, o, side, controller_exit);
+  } else {
+    doc["controller_compute_us"] = stats_json(side.timed->times());
+    doc["commands_applied"] = result.controller_ticks;
+  }
   if (!o.cycle_log.empty()) {
-    std::ofstream log(o.cycle_log);
-    for (double us : (link ? link->cycle_times() : side.timed->times()).samples())
-      log << us << "\n";
-    if (!log) throw Error("cannot write the control-cycle times to " + o.cycle_log);
+    write_cycle_log(o.cycle_log, side.link ? side.link->round_trip_times() : side.timed->times());
     doc["cycle_log"] = o.cycle_log;
   }
   if (playback) playback->finish(state, o.linger, &g_interrupted);
