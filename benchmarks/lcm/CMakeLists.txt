@@ -3,7 +3,8 @@
 # network namespace; percentiles and an SVG histogram.
 if(TARGET robodyn AND TARGET robodyn_lcm)
   add_executable(robodyn-lcm-bench lcm_cycle_bench.cc)
-  target_link_libraries(robodyn-lcm-bench PRIVATE robodyn_lcm)
+  find_package(nlohmann_json 3 REQUIRED)
+  target_link_libraries(robodyn-lcm-bench PRIVATE robodyn_lcm nlohmann_json::nlohmann_json)
   target_compile_definitions(robodyn-lcm-bench PRIVATE ROBODYN_MODELS_DIR="${ROBODYN_MODELS_DIR}"
                                                        ROBODYN_EXE="$<TARGET_FILE:robodyn>")
   add_dependencies(robodyn-lcm-bench robodyn)

@@ -12,12 +12,13 @@ check() {  # check JSON LABEL PUSH MAX_FINAL_SPEED
 const d = JSON.parse(process.argv[1]);
 const errors = [];
 const expect = (ok, what) => { if (!ok) errors.push(what); };
-expect(d.mode === 'in-process' && d.status === 'completed' && d.standing === true, 'status ' + d.status + ' ' + d.message);
+expect(d.mode === 'in-process' && d.timing === 'in-process' && d.status === 'completed' && d.standing === true, 'status ' + d.status + ' ' + d.message);
 expect(d.controller_ticks === 600 && d.commands_applied === 600, 'ticks ' + d.controller_ticks);
-// In-process a deadline miss is the OS preempting us on a loaded machine (a QP step takes
-// ~60 µs); timing is the benchmarks' business (robodyn-control-bench, robodyn-lcm-bench).
-expect(d.deadline_misses <= 30 && d.late_commands === 0, 'misses ' + d.deadline_misses);
-expect(d.control_cycle_us.count === 600 && d.control_cycle_us.max > 0, 'cycle ' + JSON.stringify(d.control_cycle_us));
+// In-process nothing can miss a deadline: only the controller's compute time is reported.
+expect(!('deadline_misses' in d) && !('late_commands' in d) && !('round_trip_us' in d), 'deadline figures in-process');
+const c = d.controller_compute_us;
+expect(c.count === 600 && c.min > 0 && c.min <= c.median && c.median <= c.p99 && c.p99 <= c.max, 'compute ' + JSON.stringify(c));
+expect(d.max_effort_ratio > 0 && d.max_effort_ratio <= 1, 'effort ratio ' + d.max_effort_ratio);
 expect(d.com_height.max_error < 0.02, 'CoM height error ' + d.com_height.max_error);
 expect(d.max_foot_slip < 1e-3, 'foot slip ' + d.max_foot_slip);
 expect(d.final_speed < Number(process.argv[4]) && d.real_time_factor > 1, 'speed ' + d.final_speed + ', rtf ' + d.real_time_factor);

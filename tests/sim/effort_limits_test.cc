@@ -1,0 +1,90 @@
+// The plant's effort limits (sim/effort_limits.h): a controller asking for 3000 N·m on every
+// joint of Atlas gets each joint's URDF <limit effort> and no more; the run equals one whose
+// controller asked for exactly the limits; the ratios and the saturated ticks are counted.
+#include "robodyn/sim/effort_limits.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "robodyn/model/urdf_mechanism.h"
+#include "robodyn/sim/sim.h"
+
+namespace robodyn {
+namespace {
+
+// Atlas on flat ground in its nominal stance, as every Atlas test builds it.
+struct AtlasScene {
+  Mechanism mechanism =
+      mechanism_from_urdf(std::string(ROBODYN_MODELS_DIR) + "/atlas/atlas.urdf", {.floating = true});
+  SoftContact contact{mechanism, contact_points_from_collisions(mechanism), {HalfSpace::ground()},
+                      atlas_contact_model()};
+  MechanismState<double> state{mechanism};
+  AtlasScene() {
+    set_atlas_nominal_configuration(state);
+    state.resize_s(contact.num_states());
+    place_on_ground(state, contact);
+  }
+};
+
+TEST(EffortLimits, AreTheUrdfsLimitsPerJoint) {
+  AtlasScene scene;
+  const Mechanism& m = scene.mechanism;
+  const VecX<double> limits = effort_limits(m);
+  // From models/atlas/atlas.urdf: <limit effort="890"> on the knees, none on the floating base.
+  EXPECT_EQ(limits[m.joint(m.find_joint("l_leg_kny")).v_index], 890.0);
+  EXPECT_EQ(limits[m.joint(m.find_joint("r_leg_kny")).v_index], 890.0);
+  for (int i = 0; i < 6; ++i) EXPECT_TRUE(std::isinf(limits[i]));
+  for (int i = 6; i < m.nv(); ++i)
+    EXPECT_TRUE(limits[i] > 0 && std::isfinite(limits[i])) << m.v_names()[i];
+}
+
+TEST(EffortLimits, AForged3000NmCommandIsAppliedAtTheLimits) {
+  AtlasScene scene;
+  const Mechanism& m = scene.mechanism;
+  const VecX<double> limits = effort_limits(m);
+  FunctionController<double> forged([](double, MechanismState<double>&, VecX<double>& tau) {
+    tau.setConstant(3000.0);
+    tau.head<6>().setZero();
+  });
+  FunctionController<double> at_limits([&](double, MechanismState<double>&, VecX<double>& tau) {
+    tau = limits;
+    tau.head<6>().setZero();
+  });
+  PeriodicController<double> forged_300Hz(1.0 / 300.0, forged, m.nv()),
+      limits_300Hz(1.0 / 300.0, at_limits, m.nv());
+  SaturatingController plant(forged_300Hz, m), honest(limits_300Hz, m);
+  VecX<double> tau(m.nv());
+  tau.setZero();
+  plant.tick(0.0, scene.state);
+  plant.compute(0.0, scene.state, tau);
+  for (int i = 6; i < m.nv(); ++i) EXPECT_EQ(tau[i], limits[i]) << m.v_names()[i];
+  SimulationOptions<double> o;
+  o.integrator = IntegratorKind::rk4;
+  o.integrator_options.dt = 1.0 / 600.0;
+  o.contact = &scene.contact;
+  o.record = false;
+  MechanismState<double> a = scene.state, b = scene.state;
+  const auto ra = simulate(a, 0.1, &plant, o);
+  const auto rb = simulate(b, 0.1, &honest, o);
+  ASSERT_EQ(ra.controller_ticks, 30);
+  EXPECT_EQ(a.q(), b.q());                 // the plant applied exactly the limits
+  EXPECT_EQ(plant.saturated_ticks(), 31);  // 30 ticks of the run + the one above
+  EXPECT_EQ(honest.saturated_ticks(), 0);
+  EXPECT_DOUBLE_EQ(plant.max_effort_ratio(), 1.0);
+  EXPECT_DOUBLE_EQ(honest.max_effort_ratio(), 1.0);
+  EXPECT_DOUBLE_EQ(plant.max_requested_effort_ratio(), 3000.0 / limits.tail(m.nv() - 6).minCoeff());
+  EXPECT_TRUE(rb.ok());
+}
+
+TEST(EffortLimits, MissingLimitsMeanUnlimited) {
+  // The Acrobot's URDF has no <limit> elements: nothing saturates.
+  const Mechanism m =
+      mechanism_from_urdf(std::string(ROBODYN_MODELS_DIR) + "/rbd_test_urdf/Acrobot.urdf");
+  const VecX<double> limits = effort_limits(m);
+  ASSERT_EQ(limits.size(), 2);
+  EXPECT_TRUE(std::isinf(limits[0]) && std::isinf(limits[1]));
+}
+
+}  // namespace
+}  // namespace robodyn
