@@ -1,4 +1,5 @@
-// The plant's effort limits (sim/effort_limits.h): a controller asking for 3000 N·m on every
+// The plant's effort limits (sim/effort_limits.h; tested with the LCM tests, whose forged
+// commands they stop): a controller asking for 3000 N·m on every
 // joint of Atlas gets each joint's URDF <limit effort> and no more; the run equals one whose
 // controller asked for exactly the limits; the ratios and the saturated ticks are counted.
 #include "robodyn/sim/effort_limits.h"
