@@ -49,7 +49,7 @@ std::string run(const std::string& command) {
   return output;
 }
 
-// Histogram of the cycle times: 10–50 µs bins up to the largest sample (log count axis, so
+// One histogram panel at height y0: 10–50 µs bins up to the largest sample (log count axis, so
 // the tail is visible), with the median, p99 and max marked; the legend sits mid-plot because
 // the max is always at the right end.
 void write_panel(std::ostream& f, double y0, const std::string& title, const std::string& xlabel,
@@ -61,11 +61,10 @@ void write_panel(std::ostream& f, double y0, const std::string& title, const std
   for (double x : us) ++count[std::min(bins - 1, static_cast<int>(x / bin))];
   const long top = *std::max_element(count.begin(), count.end());
   const double W = 800, H = 420, left = 70, right = 20, topm = y0 + 40, bottom = 60;
-  const double pw = W - left - right;
+  const double pw = W - left - right, ph = H - 40 - bottom;
   const double ymax = std::log10(static_cast<double>(top) + 1.0);
   const auto X = [&](double v) { return left + pw * v / (bins * bin); };
   const auto Y = [&](double c) { return topm + ph * (1.0 - std::log10(c + 1.0) / ymax); };
-  const double ph = H - 40 - bottom;
   f << "<text x=\"" << W / 2 << "\" y=\"" << y0 + 22
     << "\" text-anchor=\"middle\" font-size=\"15\">" << title << ": " << s.count
     << " cycles</text>\n";

@@ -66,11 +66,13 @@ TEST(EffortLimits, AForged3000NmCommandIsAppliedAtTheLimits) {
   o.contact = &scene.contact;
   o.record = false;
   MechanismState<double> a = scene.state, b = scene.state;
-  const auto ra = simulate(a, 0.1, &plant, o);
-  const auto rb = simulate(b, 0.1, &honest, o);
-  ASSERT_EQ(ra.controller_ticks, 30);
+  const auto ra = simulate(a, 0.02, &plant, o);
+  const auto rb = simulate(b, 0.02, &honest, o);
+  // Every joint at its limit throws the robot about: 20 ms (6 ticks) before it goes too fast.
+  ASSERT_TRUE(ra.ok()) << ra.message;
+  ASSERT_EQ(ra.controller_ticks, 6);
   EXPECT_EQ(a.q(), b.q());                 // the plant applied exactly the limits
-  EXPECT_EQ(plant.saturated_ticks(), 31);  // 30 ticks of the run + the one above
+  EXPECT_EQ(plant.saturated_ticks(), 7);  // 6 ticks of the run + the one above
   EXPECT_EQ(honest.saturated_ticks(), 0);
   EXPECT_DOUBLE_EQ(plant.max_effort_ratio(), 1.0);
   EXPECT_DOUBLE_EQ(honest.max_effort_ratio(), 1.0);

@@ -180,6 +180,7 @@ TEST(Protocol, WatchdogHoldsTheLastGoodCommand) {
     EXPECT_EQ(tau[35], expected[tick]) << "tick " << tick;
     EXPECT_TRUE(tau.allFinite());
   }
+  transport.drain();  // the last duplicate came after the link had what it waited for
   EXPECT_EQ(link.commands_applied(), 4);
   EXPECT_EQ(link.deadline_misses(), 3);  // lock step: ticks 1, 2 and 4 had no good command in time
   EXPECT_EQ(link.rejected_commands(), 2);
@@ -333,6 +334,7 @@ TEST(Protocol, AForgedCommandIsSaturatedAtTheEffortLimits) {
     for (int i = 6; i < s.m.nv(); ++i) ASSERT_EQ(tau[i], limits[i]) << s.m.v_names()[i] << ", tick " << k;
   }
   EXPECT_EQ(tau[s.m.joint(s.m.find_joint("l_leg_kny")).v_index], 890.0);
+  transport.drain();  // the real controller's last answer, still queued
   EXPECT_EQ(plant.saturated_ticks(), 5);
   EXPECT_EQ(link.duplicate_commands(), 5);
   EXPECT_DOUBLE_EQ(plant.max_effort_ratio(), 1.0);
@@ -368,6 +370,7 @@ TEST(Protocol, NodeRejectsBadStatesAndStopsOnTheStopMessage) {
   codec.to_message(1.0, s.state, VecX<double>::Zero(s.m.nv()), msg);  // utime 10⁶, good
   publish(transport, kStateChannel, msg);
   node.spin_once(50);
+  transport.drain();  // deliver the node's command to the counter above
   EXPECT_EQ(calls, 1);
   EXPECT_EQ(commands, 1);
   const uint8_t junk[] = {0xde, 0xad};

@@ -61,7 +61,7 @@ check "$tmp/on_time.json" "on time" "d.timing === 'real-time' && d.status === 'c
   "d.command_age_ticks.median === 1 && d.controller_lost_at === null"
 "$robodyn" "${common[@]}" --duration 2 --controller-delay-ms 5 >"$tmp/late.json" || true
 check "$tmp/late.json" "1.5 periods late" "d.timing === 'real-time' && d.controller_lost_at === null" \
-  "d.deadline_misses >= 0.9 * d.controller_ticks" "d.late_commands >= 0.5 * d.controller_ticks" \
+  "d.deadline_misses >= 0.9 * d.controller_ticks" "d.round_trip_us.median > 3333" \
   "d.command_age_ticks.median === 2" "d.stale_commands + d.rejected_commands <= 3"
 
 # 2. Killed at t ≈ 5 s (wall clock after the controller started; the run is paced at 1).
