@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(robodyn VERSION 0.1.0 LANGUAGES CXX)
 
-# Release is the default: -O2 must already be fast (DESIGN §5); -march=native is opt-in.
+# Release is the default: -O2 must already be fast (docs/design.md#performance); -march=native is opt-in.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()

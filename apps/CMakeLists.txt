@@ -1,4 +1,4 @@
-# The `robodyn` command line: a thin main over the library (DESIGN §10). Each subcommand
+# The `robodyn` command line: a thin main over the library (docs/design.md#command-line). Each subcommand
 # lives in apps/robodyn/commands/<name>.cc and registers itself, so adding one touches no
 # shared file.
 find_package(CLI11 REQUIRED)

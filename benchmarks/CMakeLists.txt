@@ -1,4 +1,4 @@
-# Google Benchmark programs (DESIGN §5): never timed tests. Each compares against peers
+# Google Benchmark programs (docs/design.md#performance): never timed tests. Each compares against peers
 # built in the same run where a peer exists.
 find_package(benchmark REQUIRED)
 file(GLOB ROBODYN_BENCH_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)

@@ -2,7 +2,7 @@
 #
 # robodyn_module(NAME SOURCES ... DEPS ... [PUBLIC_LIBS ...])
 #   Defines library target robodyn_<NAME> (alias robodyn::<NAME>) from the files in
-#   src/robodyn/<NAME>/. DEPS are other robodyn modules (lower layers only, DESIGN §1).
+#   src/robodyn/<NAME>/. DEPS are other robodyn modules (lower layers only, docs/design.md#layers).
 function(robodyn_module NAME)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
   if(ARG_SOURCES)

@@ -1,4 +1,4 @@
-# Examples are tests (DESIGN §12): examples/NN_name.cc, each built and run by CTest with a
+# Examples are tests (docs/design.md#module-habits): examples/NN_name.cc, each built and run by CTest with a
 # short horizon. Every example links the whole library.
 file(GLOB ROBODYN_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/[0-9][0-9]_*.cc)
 set(_all_modules)

@@ -1,5 +1,5 @@
 # Peer libraries wrapped in robodyn's conventions, for cross-checks in tests and
-# side-by-side benchmarks (DESIGN §5, §8). Not part of the robodyn library itself.
+# side-by-side benchmarks (docs/design.md#performance, docs/design.md#tests). Not part of the robodyn library itself.
 find_package(mujoco QUIET GLOBAL)
 find_package(tinyxml2 QUIET GLOBAL)
 if(NOT mujoco_FOUND OR NOT tinyxml2_FOUND)

@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 constexpr const char* kDefaultFloatingName = "floating_base";
 
 // MuJoCo's default warning handler prints to stdout and writes MUJOCO_LOG.TXT into the
-// working directory; library code must not print to stdout (DESIGN §6).
+// working directory; library code must not print to stdout (docs/design.md#errors).
 void warning_to_stderr(const char* message) {
   std::fprintf(stderr, "MuJoCo warning: %s\n", message);
 }
@@ -90,7 +90,7 @@ Eigen::Vector3d read_vec3(const tinyxml2::XMLElement* e, const char* attribute) 
   return v;
 }
 
-// URDF rpy (DESIGN §2): R = Rz(yaw) Ry(pitch) Rx(roll).
+// URDF rpy (docs/design.md#conventions): R = Rz(yaw) Ry(pitch) Rx(roll).
 Eigen::Matrix3d rpy_matrix(const Eigen::Vector3d& rpy) {
   return (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
           Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *

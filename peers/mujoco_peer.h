@@ -13,7 +13,7 @@
 //     is (0, 0, -9.81); the bodies' inertial parameters are recomputed from the URDF in
 //     double precision (see the constructor).
 //
-// Conventions (DESIGN §2): a floating joint has q = [qw qx qy qz px py pz] and
+// Conventions (docs/design.md#conventions): a floating joint has q = [qw qx qy qz px py pz] and
 // v = [omega_B; R^T pdot] (twist of the child frame B w.r.t. the world, in B). MuJoCo's
 // free joint has qpos = [px py pz qw qx qy qz], qvel = [pdot; omega_B]. With
 // qvel = T v, T = [[0, R], [I, 0]] (orthogonal), so M_robodyn = T^T M_mujoco T,

@@ -12,5 +12,5 @@ foreach(module IN ITEMS common spatial model dynamics contact sim qp viz control
   endif()
 endforeach()
 
-# Layering (DESIGN §1): no module includes a header of a higher layer.
+# Layering (docs/design.md#layers): no module includes a header of a higher layer.
 add_test(NAME layering COMMAND ${PROJECT_SOURCE_DIR}/tools/check-layering ${PROJECT_SOURCE_DIR}/src/robodyn)

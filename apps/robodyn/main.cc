@@ -1,4 +1,4 @@
-// robodyn: one executable, one subcommand per task (DESIGN §10). Errors are one line on
+// robodyn: one executable, one subcommand per task (docs/design.md#command-line). Errors are one line on
 // stderr and a non-zero exit; `--json` output goes to stdout.
 #include <algorithm>
 #include <exception>

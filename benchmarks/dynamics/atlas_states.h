@@ -1,4 +1,4 @@
-// Random Atlas states for robodyn-bench, in robodyn's conventions (DESIGN §2), drawn as
+// Random Atlas states for robodyn-bench, in robodyn's conventions (docs/design.md#conventions), drawn as
 // the paper's benchmark draws them (RigidBodyDynamics.jl's rand!): a random unit
 // quaternion, position in [-0.5, 0.5]^3, joint angles N(0, 1), velocities U[0, 1). The
 // accelerations and joint forces that inverse and forward dynamics take are U[0, 1) too.

@@ -1,5 +1,5 @@
 // An Atlas-shaped balancing QP for benchmarks and tests: the condensed form of QPControl.jl's
-// standing controller (../shared/reference/qpcontrol_formulation.md §2.5 and appendix),
+// standing controller (tkoolen/QPControl.jl, src/highlevel/standing.jl; docs/control.md),
 // built from a seeded synthetic humanoid that sways, advanced in 2 ms steps.
 //
 // Variables x = [v̇ (36: pelvis angular, pelvis linear, 12 leg and 18 upper-body joints);

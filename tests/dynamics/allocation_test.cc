@@ -1,4 +1,4 @@
-// Zero heap allocation in every dynamics algorithm after construction (DESIGN §5), on
+// Zero heap allocation in every dynamics algorithm after construction (docs/design.md#performance), on
 // floating-base Atlas and on a random tree with every joint type (multi-dof joints exercise
 // the fixed-capacity blocks of the articulated-body algorithm).
 #include <gtest/gtest.h>

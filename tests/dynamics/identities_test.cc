@@ -1,4 +1,4 @@
-// The identities of DESIGN §8 on random trees of every joint type, fixed and floating base.
+// The identities of docs/design.md#tests on random trees of every joint type, fixed and floating base.
 // Tolerances: the random mechanisms have O(1) masses, lengths and velocities, so every
 // quantity is O(1)–O(100); 1e-9 absolute leaves ≥ 1000× headroom over accumulated rounding
 // in these O(n²)-flop computations, while any modelling error shows up at O(1).

@@ -1,5 +1,5 @@
 // Counts heap allocations (malloc family and operator new) made by the current thread
-// while a counter is alive. Used to assert zero allocation in hot paths (DESIGN §5).
+// while a counter is alive. Used to assert zero allocation in hot paths (docs/design.md#performance).
 //
 //   robodyn::testing::AllocationCounter counter;
 //   mass_matrix(state, M);

@@ -1,4 +1,4 @@
-// Error type thrown for bad user input (DESIGN §6): says what, where and what was expected.
+// Error type thrown for bad user input (docs/design.md#errors): says what, where and what was expected.
 #pragma once
 
 #include <stdexcept>

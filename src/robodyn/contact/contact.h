@@ -1,4 +1,4 @@
-// The contact module's map (DESIGN §12).
+// The contact module's map (docs/design.md#module-habits).
 //
 // Laws:        HuntCrossleyModel (normal), ViscoelasticCoulombModel (friction),
 //              SoftContactModel, atlas_contact_model().

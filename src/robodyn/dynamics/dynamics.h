@@ -1,4 +1,4 @@
-// The dynamics module's map (DESIGN §12).
+// The dynamics module's map (docs/design.md#module-habits).
 //
 // Types:       MechanismState<T> (q, v, s + staged caches), DynamicsResult<T> (outputs and
 //              workspace), ExternalWrenches<T> (world wrench per body).

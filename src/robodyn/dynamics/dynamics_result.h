@@ -1,5 +1,5 @@
 // DynamicsResult<T>: outputs of the dynamics algorithms and the workspace they reuse, all
-// preallocated for one Mechanism (DESIGN §3, §5: no allocation after construction).
+// preallocated for one Mechanism (docs/design.md#model-state-and-result, docs/design.md#performance: no allocation after construction).
 #pragma once
 
 #include <span>

@@ -1,5 +1,5 @@
 // Definition of DynamicsResult<T>'s constructor; included by the explicit instantiations in
-// dynamics_result.cc and by users who need other scalar types (DESIGN §4).
+// dynamics_result.cc and by users who need other scalar types (docs/design.md#generic-scalars).
 #pragma once
 
 #include "robodyn/dynamics/dynamics_result.h"

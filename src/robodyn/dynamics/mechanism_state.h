@@ -1,5 +1,5 @@
 // MechanismState<T>: the coordinates q, v, s of a Mechanism and the kinematic caches the
-// algorithms share (DESIGN §3). Caches are computed by stage on first use after q or v
+// algorithms share (docs/design.md#model-state-and-result). Caches are computed by stage on first use after q or v
 // change; nothing is ever silently stale:
 //   joints      parent-to-child transforms X_λ(b)b (used by the body-frame RNEA)
 //   positions   body poses X_WB, motion subspaces S_W (6 × nv) and inertias in world

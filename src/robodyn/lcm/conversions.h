@@ -1,5 +1,5 @@
 // Conversions between a MechanismState and the bot_core messages (HumanoidLCMSim.jl's
-// conventions, ../shared/reference §4.4):
+// conventions for the bot_core types of openhumanoids/bot_core_lcmtypes; docs/lcm.md):
 //  - robot_state_t: utime = floor(t·1e6); pose = the floating base's body frame in the world;
 //    twist = its velocity in a world-aligned frame at the body origin (our floating joint's
 //    v = [ω; v] is in the body frame, so both halves are rotated by R_WB); joints = every

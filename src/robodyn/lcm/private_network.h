@@ -1,7 +1,7 @@
 // PrivateMulticastNetwork: moves the calling thread into a new network namespace that has only
 // the loopback interface, set up so LCM's UDP multicast works on it (lo up with multicast, a
 // route for 224.0.0.0/4 through lo) — the recommended way to run real `udpm://` LCM without a
-// packet ever leaving the host (docs/lcm.md, DESIGN §7). Sockets keep the namespace they were
+// packet ever leaving the host (docs/lcm.md, docs/design.md#dependencies). Sockets keep the namespace they were
 // created in, so a process can create its LCM sockets (and start a controller process, which
 // inherits the namespace) inside, then leave() and serve the viewer on the host's 127.0.0.1.
 // Needs CAP_SYS_ADMIN (root); the constructor throws robodyn::Error naming the failed step.

@@ -1,4 +1,4 @@
-// Mechanism: the structure and parameters of a robot (DESIGN §3). Built and validated once
+// Mechanism: the structure and parameters of a robot (docs/design.md#model-state-and-result). Built and validated once
 // by MechanismBuilder, immutable afterwards: every accessor is const and only the builder
 // can construct one. The tree is flattened in topological order: body 0 is the world, body
 // i > 0 hangs from tree joint i − 1, and parent_body(i) < i.

@@ -296,7 +296,7 @@ Mechanism MechanismBuilder::build(const BuildOptions& options) const {
     m.loop_joints_.push_back(l);
   }
 
-  // --- physical validity of every moving body (after merging, DESIGN §3): a body on a
+  // --- physical validity of every moving body (after merging, docs/design.md#model-state-and-result): a body on a
   // fixed joint moves with its parent, so its inertia is lumped into the nearest body with
   // a moving joint before checking (this matters only when fixed joints are kept).
   std::vector<SpatialInertia<double>> lumped(m.bodies_.size());

@@ -1,4 +1,4 @@
-// MechanismBuilder: the only way to make a Mechanism (DESIGN §3, builder → validate →
+// MechanismBuilder: the only way to make a Mechanism (docs/design.md#model-state-and-result, builder → validate →
 // immutable). Add bodies, joints, frames and geometry in any order, then build():
 // validation (one tree rooted at the world, unique names, physically valid inertias on
 // moving bodies), optional merging of fixed joints, and flattening into topological order.

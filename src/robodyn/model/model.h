@@ -1,4 +1,4 @@
-// The model module's map (DESIGN §12).
+// The model module's map (docs/design.md#module-habits).
 //
 // Types:     Mechanism (immutable structure and parameters), MechanismBuilder, BuildOptions,
 //            Joint / JointSpec / JointType / JointLimits, LoopJoint, Body, Frame, Visual,

@@ -12,7 +12,7 @@
 //   - every number is finite; masses are ≥ 0; sizes and radii are ≥ 0; axes of joints that
 //     use them are non-zero and stored normalized; lower ≤ upper for joint limits.
 //
-// Frames (URDF conventions, DESIGN §2): every link L has a frame; a joint J with parent link P
+// Frames (URDF conventions, docs/design.md#conventions): every link L has a frame; a joint J with parent link P
 // and child link C has a frame J whose pose in P is the joint's `origin`; at the joint's zero
 // configuration the child's frame C coincides with J. Poses are (xyz, rpy) with
 // R = Rz(yaw) Ry(pitch) Rx(roll). Units are SI: metres, radians, kilograms, newtons, seconds.
@@ -38,7 +38,7 @@ struct UrdfPose {
   Eigen::Matrix3d rotation() const;
 };
 
-/// R = Rz(rpy[2]) Ry(rpy[1]) Rx(rpy[0]) (URDF fixed-axis roll-pitch-yaw, DESIGN §2).
+/// R = Rz(rpy[2]) Ry(rpy[1]) Rx(rpy[0]) (URDF fixed-axis roll-pitch-yaw, docs/design.md#conventions).
 Eigen::Matrix3d rotation_from_rpy(const Eigen::Vector3d& rpy);
 
 /// A link's `<inertial>`: mass and rotational inertia about the centre of mass.

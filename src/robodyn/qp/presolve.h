@@ -4,7 +4,7 @@
 //   H_r = H_FF,  g_r = g_F + H_FX x_X,  b_r = b − A_X x_X  (for every other row).
 // The dual of a fixing row is recovered afterwards from row j of the stationarity
 // condition. On the Atlas balancing QP this removes the 21 joint- and pelvis-task rows and
-// halves the solve time (../shared/reference/qpcontrol_formulation.md, appendix).
+// halves the solve time (docs/qp.md).
 //
 // Which rows fix which variables is decided once (from the structure); reduce() and
 // expand() then run allocation-free at every solve.

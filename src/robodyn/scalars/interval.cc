@@ -1,5 +1,5 @@
 // The algorithms instantiated for robodyn::Interval (one translation unit per scalar type,
-// DESIGN §4): kinematics, mass matrix (CRBA) and inverse dynamics / bias (RNEA).
+// docs/design.md#generic-scalars): kinematics, mass matrix (CRBA) and inverse dynamics / bias (RNEA).
 #include "robodyn/scalars/interval_dynamics.h"
 
 #include <vector>

@@ -1,6 +1,6 @@
 // robodyn::Measurement's out-of-line parts and the dynamics instantiated for it: kinematics,
 // mass matrix and inverse dynamics (the simulation parts are in measurement_simulation.cc,
-// so that neither translation unit takes long to compile, DESIGN §4).
+// so that neither translation unit takes long to compile, docs/design.md#generic-scalars).
 #include "robodyn/scalars/measurement_dynamics.h"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// The scalars module's map (DESIGN §12): the generic algorithms run on other number types.
+// The scalars module's map (docs/design.md#module-habits): the generic algorithms run on other number types.
 //
 // Intervals:    Interval (Boost.Interval, outward rounding, undecidable comparisons throw),
 //               configuration_box, interval_dynamics, interval_dynamics_subdivided,

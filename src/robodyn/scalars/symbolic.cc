@@ -1,5 +1,5 @@
 // robodyn::Symbolic's out-of-line parts and the algorithms instantiated for it (one
-// translation unit per scalar type, DESIGN §4): kinematics, mass matrix and inverse
+// translation unit per scalar type, docs/design.md#generic-scalars): kinematics, mass matrix and inverse
 // dynamics / bias.
 #include "robodyn/scalars/symbolic_dynamics.h"
 

@@ -1,5 +1,5 @@
 // Definitions of MechanismOde<T> and configuration_derivative; included by the explicit
-// instantiations in mechanism_ode.cc and by users who need other scalar types (DESIGN §4).
+// instantiations in mechanism_ode.cc and by users who need other scalar types (docs/design.md#generic-scalars).
 #pragma once
 
 #include <type_traits>

@@ -1,5 +1,5 @@
 // Definitions of RungeKutta4Integrator<T>; included by runge_kutta4.cc and by users who
-// need other scalar types (DESIGN §4).
+// need other scalar types (docs/design.md#generic-scalars).
 #pragma once
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// The sim module's map (DESIGN §12).
+// The sim module's map (docs/design.md#module-habits).
 //
 // ODE:          MechanismOde<T> — x = [q; v; s] → ẋ with contact wrenches and a controller.
 // Controllers:  Controller<T>, FunctionController<T>, PeriodicController<T> (zero-order hold).

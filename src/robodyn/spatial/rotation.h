@@ -1,4 +1,4 @@
-// Rotations: unit quaternions (layout [w x y z], DESIGN §2), rotation matrices, URDF
+// Rotations: unit quaternions (layout [w x y z], docs/design.md#conventions), rotation matrices, URDF
 // roll-pitch-yaw, and the SO(3) exponential and logarithm.
 // Reference: Murray, Li & Sastry, "A Mathematical Introduction to Robotic Manipulation",
 // §2.2 (Rodrigues' formula), and Sola, "Quaternion kinematics for the error-state Kalman
@@ -55,7 +55,7 @@ inline Vec4<T> quaternion_multiply(const Vec4<T>& a, const Vec4<T>& b) {
                  a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]);
 }
 
-/// URDF roll-pitch-yaw: R = Rz(yaw) Ry(pitch) Rx(roll) (DESIGN §2).
+/// URDF roll-pitch-yaw: R = Rz(yaw) Ry(pitch) Rx(roll) (docs/design.md#conventions).
 template <typename T>
 inline Mat3<T> rpy_to_rotation(const Vec3<T>& rpy) {
   using std::cos;

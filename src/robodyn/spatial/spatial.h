@@ -1,4 +1,4 @@
-// The spatial module's map (DESIGN §12): include this to get all of it.
+// The spatial module's map (docs/design.md#module-habits): include this to get all of it.
 //
 // Types:    Transform<T> (X_AB = R, p), Motion<T> (= Twist, SpatialAcceleration),
 //           Force<T> (= Wrench, Momentum), SpatialInertia<T> (10 parameters), FrameTag.

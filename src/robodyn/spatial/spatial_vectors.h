@@ -1,5 +1,5 @@
 // Spatial motion vectors (twists, spatial accelerations) and force vectors (wrenches,
-// momenta), ordered [angular; linear] (DESIGN §2), with Featherstone's cross products and
+// momenta), ordered [angular; linear] (docs/design.md#conventions), with Featherstone's cross products and
 // their change of coordinates by a Transform.
 // Reference: Featherstone, "Rigid Body Dynamics Algorithms" (2008), §2.2–2.9 (eqs. 2.31,
 // 2.32 for the cross products).

@@ -49,7 +49,7 @@ add_custom_target(robodyn_viz_web DEPENDS ${VIZ_BUNDLE})
 set(ROBODYN_VIZ_WEB_DIR ${VIZ_WEB_BIN} CACHE INTERNAL "Build folder of the viz web client (node_modules, bundle)")
 
 file(GLOB ROBODYN_VIZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-# The robot-facing part (MechanismVisualizer) needs model and dynamics (DESIGN §1 allows it);
+# The robot-facing part (MechanismVisualizer) needs model and dynamics (docs/design.md#layers allows it);
 # the scene server itself needs only common.
 set(ROBODYN_VIZ_DEPS common)
 if(TARGET robodyn_dynamics AND TARGET robodyn_model)
