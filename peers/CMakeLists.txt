@@ -1,5 +1,5 @@
 # Peer libraries wrapped in robodyn's conventions, for cross-checks in tests and
-# side-by-side benchmarks (DESIGN §5, §8). Not part of the robodyn library itself.
+# side-by-side benchmarks (docs/design.md#performance, docs/design.md#tests). Not part of the robodyn library itself.
 
 # Pinocchio (optional, off by default; CI does not build it): a Pinocchio source kit (a folder
 # whose CMakeLists.txt defines pinocchio_peer, as the peer kit does) or an installed

@@ -12,7 +12,7 @@ foreach(module IN ITEMS common spatial model dynamics contact sim qp viz control
   endif()
 endforeach()
 
-# Layering (DESIGN §1): no module includes a header of a higher layer.
+# Layering (docs/design.md#layers): no module includes a header of a higher layer.
 add_test(NAME layering COMMAND ${PROJECT_SOURCE_DIR}/tools/check-layering ${PROJECT_SOURCE_DIR}/src/robodyn)
 # …and the checker itself refuses upward includes (the scenarios layer included).
 add_test(NAME layering_rejects_upward_includes
