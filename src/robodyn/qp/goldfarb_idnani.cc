@@ -15,8 +15,16 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int8_t kInactive = 0;
 constexpr int8_t kDependentEquality = 2;
 
-bool finite_or_nan_free(const Eigen::Ref<const Eigen::VectorXd>& v) {
-  return !v.array().isNaN().any();
+// Bounds may be infinite only towards "no bound": lower = −∞ or upper = +∞. NaN, a lower
+// bound of +∞ or an upper bound of −∞ are invalid data.
+bool valid_bounds(const Eigen::Ref<const Eigen::VectorXd>& lower,
+                  const Eigen::Ref<const Eigen::VectorXd>& upper) {
+  for (Eigen::Index i = 0; i < lower.size(); ++i) {
+    if (std::isnan(lower[i]) || std::isnan(upper[i]) || lower[i] == kInf || upper[i] == -kInf) {
+      return false;
+    }
+  }
+  return true;
 }
 
 // The Givens rotation (c, s) with c·a + s·b = r ≥ 0 and −s·a + c·b = 0.
@@ -87,40 +95,65 @@ void GoldfarbIdnaniSolver::forget_warm_start() {
   factor_valid_ = false;
 }
 
-double GoldfarbIdnaniSolver::normal_dot(const DenseQp& qp, int c, int side,
+GoldfarbIdnaniSolver::ConstraintRef GoldfarbIdnaniSolver::ref(int id, int side) const {
+  if (id < me_) return {ConstraintRef::Kind::kEquality, id, 1};
+  if (id < me_ + mi_) return {ConstraintRef::Kind::kGeneralRow, id - me_, side};
+  return {ConstraintRef::Kind::kBound, id - me_ - mi_, side};
+}
+
+double GoldfarbIdnaniSolver::normal_dot(const DenseQp& qp, const ConstraintRef& c,
                                         const Eigen::VectorXd& v) const {
-  if (c < me_) return qp.eq_matrix.row(c).dot(v);
-  if (c < me_ + mi_) return side * qp.ineq_matrix.row(c - me_).dot(v);
-  return side * v[c - me_ - mi_];
+  switch (c.kind) {
+    case ConstraintRef::Kind::kEquality: return qp.eq_matrix.row(c.index).dot(v);
+    case ConstraintRef::Kind::kGeneralRow: return c.side * qp.ineq_matrix.row(c.index).dot(v);
+    case ConstraintRef::Kind::kBound: break;
+  }
+  return c.side * v[c.index];
 }
 
-double GoldfarbIdnaniSolver::rhs(const DenseQp& qp, int c, int side) const {
-  if (c < me_) return qp.eq_rhs[c];
-  if (c < me_ + mi_) return side > 0 ? qp.ineq_lower[c - me_] : -qp.ineq_upper[c - me_];
-  return side > 0 ? qp.var_lower[c - me_ - mi_] : -qp.var_upper[c - me_ - mi_];
+double GoldfarbIdnaniSolver::rhs(const DenseQp& qp, const ConstraintRef& c) const {
+  switch (c.kind) {
+    case ConstraintRef::Kind::kEquality: return qp.eq_rhs[c.index];
+    case ConstraintRef::Kind::kGeneralRow:
+      return c.side > 0 ? qp.ineq_lower[c.index] : -qp.ineq_upper[c.index];
+    case ConstraintRef::Kind::kBound: break;
+  }
+  return c.side > 0 ? qp.var_lower[c.index] : -qp.var_upper[c.index];
 }
 
-void GoldfarbIdnaniSolver::compute_d(const DenseQp& qp, int c, int side) {
-  if (c < me_ + mi_) {
-    const auto row = c < me_ ? qp.eq_matrix.row(c) : qp.ineq_matrix.row(c - me_);
-    const int last = last_nonzero_[c];
-    if (last >= n_ - 1) {
-      d_.noalias() = j_.transpose() * row.transpose();
-    } else {  // column k of J is zero above top_[k]; the row is zero after `last`
-      for (int k = 0; k < n_; ++k) {
-        const int t = top_[k];
-        d_[k] = t > last ? 0.0 : j_.col(k).segment(t, last - t + 1).dot(row.segment(t, last - t + 1));
-      }
-    }
-    if (side < 0) d_ = -d_;
-  } else {
-    const int i = c - me_ - mi_;
-    if (side > 0) {
-      d_ = j_.row(i).transpose();
+void GoldfarbIdnaniSolver::compute_d(const DenseQp& qp, const ConstraintRef& c) {
+  if (c.kind == ConstraintRef::Kind::kBound) {  // the normal is ±e_i: d is a row of J
+    if (c.side > 0) {
+      d_ = j_.row(c.index).transpose();
     } else {
-      d_ = -j_.row(i).transpose();
+      d_ = -j_.row(c.index).transpose();
+    }
+    return;
+  }
+  const bool equality = c.kind == ConstraintRef::Kind::kEquality;
+  const auto row = equality ? qp.eq_matrix.row(c.index) : qp.ineq_matrix.row(c.index);
+  const int last = last_nonzero_[equality ? c.index : me_ + c.index];
+  if (last >= n_ - 1) {
+    d_.noalias() = j_.transpose() * row.transpose();
+  } else {  // column k of J is zero above top_[k]; the row is zero after `last`
+    for (int k = 0; k < n_; ++k) {
+      const int t = top_[k];
+      d_[k] = t > last ? 0.0 : j_.col(k).segment(t, last - t + 1).dot(row.segment(t, last - t + 1));
     }
   }
+  if (c.side < 0) d_ = -d_;
+}
+
+// ‖d₂‖²: the squared part of the new normal outside the span of the q active normals.
+double GoldfarbIdnaniSolver::outside_active_span() const {
+  return d_.tail(n_ - q_).squaredNorm();
+}
+
+// The one dependency test (used when adding and when stepping): the normal is dependent
+// when its part outside the active span is below dependency_tolerance of the whole.
+bool GoldfarbIdnaniSolver::is_dependent(double outside) const {
+  const double tol = options_.dependency_tolerance;
+  return q_ >= n_ || outside == 0.0 || outside <= tol * tol * d_.squaredNorm();
 }
 
 // Adds constraint c (whose d = Jᵀn is in d_) at position q: Givens rotations zero d[q+1..n)
@@ -129,10 +162,7 @@ void GoldfarbIdnaniSolver::compute_d(const DenseQp& qp, int c, int side) {
 bool GoldfarbIdnaniSolver::add_active(int c, int side) {
   const int n = n_;
   const int q = q_;
-  if (q >= n) return false;
-  const double outside = d_.tail(n - q).squaredNorm();
-  const double tol = options_.dependency_tolerance;
-  if (outside <= tol * tol * d_.squaredNorm() || outside == 0.0) return false;
+  if (q >= n || is_dependent(outside_active_span())) return false;
   for (int i = n - 1; i > q; --i) {
     if (d_[i] == 0.0) continue;
     const Givens g = make_givens(d_[i - 1], d_[i]);
@@ -182,8 +212,8 @@ void GoldfarbIdnaniSolver::remove_active(int position) {
 void GoldfarbIdnaniSolver::solve_on_active_set(const DenseQp& qp) {
   const int q = q_;
   for (int j = 0; j < q; ++j) {
-    work_[j] = rhs(qp, active_[j], active_side_[j]) -
-               normal_dot(qp, active_[j], active_side_[j], x_free_);
+    const ConstraintRef c = ref(active_[j], active_side_[j]);
+    work_[j] = rhs(qp, c) - normal_dot(qp, c, x_free_);
   }
   auto v = work_.head(q);
   r_.topLeftCorner(q, q).triangularView<Eigen::Upper>().transpose().solveInPlace(v);
@@ -193,82 +223,289 @@ void GoldfarbIdnaniSolver::solve_on_active_set(const DenseQp& qp) {
   r_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(u_.head(q));
 }
 
-void GoldfarbIdnaniSolver::describe(const DenseQp& qp, int c, int side, char* out,
-                                    int size) const {
-  if (c < me_) {
-    std::snprintf(out, size, "equality row %d", c);
-  } else if (c < me_ + mi_) {
-    std::snprintf(out, size, "%s bound of constraint row %d", side > 0 ? "lower" : "upper",
-                  c - me_);
-  } else {
-    std::snprintf(out, size, "%s bound of variable %d", side > 0 ? "lower" : "upper",
-                  c - me_ - mi_);
+void GoldfarbIdnaniSolver::describe(const ConstraintRef& c, char* out, int size) const {
+  const char* side = c.side > 0 ? "lower" : "upper";
+  switch (c.kind) {
+    case ConstraintRef::Kind::kEquality:
+      std::snprintf(out, size, "equality row %d", c.index);
+      return;
+    case ConstraintRef::Kind::kGeneralRow:
+      std::snprintf(out, size, "%s bound of constraint row %d", side, c.index);
+      return;
+    case ConstraintRef::Kind::kBound: break;
+  }
+  std::snprintf(out, size, "%s bound of variable %d", side, c.index);
+}
+
+// Adds multiplier·(the constraint's normal, signed as written) to the dual vectors, in the
+// sign convention of dense_qp.h: a constraint read as side·row·x ≥ rhs with multiplier
+// λ ≥ 0 has the dual y = −side·λ.
+void GoldfarbIdnaniSolver::add_to_dual(const ConstraintRef& c, double multiplier,
+                                       QpSolution& solution) const {
+  const double y = -c.side * multiplier;
+  switch (c.kind) {
+    case ConstraintRef::Kind::kEquality: solution.eq_dual[c.index] += y; return;
+    case ConstraintRef::Kind::kGeneralRow: solution.ineq_dual[c.index] += y; return;
+    case ConstraintRef::Kind::kBound: break;
+  }
+  solution.var_dual[c.index] += y;
+}
+
+// Sizes, NaN, crossed bounds and empty rows: everything that can be decided before factoring.
+// Returns kOptimal when the solve may go on.
+QpStatus GoldfarbIdnaniSolver::check_input(const DenseQp& qp, QpSolution& solution) {
+  const int n = qp.num_variables();
+  const int me = qp.num_equalities();
+  const int mi = qp.num_inequalities();
+  if (qp.hessian.rows() != n || qp.hessian.cols() != n || qp.eq_matrix.rows() != me ||
+      qp.eq_matrix.cols() != n || qp.ineq_matrix.rows() != mi || qp.ineq_matrix.cols() != n ||
+      qp.ineq_upper.size() != mi || qp.var_lower.size() != n || qp.var_upper.size() != n) {
+    solution.set_message(
+        "invalid input: inconsistent sizes (n = %d from the linear term; hessian %dx%d, "
+        "eq_matrix %dx%d, ineq_matrix %dx%d, var bounds %d/%d)",
+        n, int(qp.hessian.rows()), int(qp.hessian.cols()), int(qp.eq_matrix.rows()),
+        int(qp.eq_matrix.cols()), int(qp.ineq_matrix.rows()), int(qp.ineq_matrix.cols()),
+        int(qp.var_lower.size()), int(qp.var_upper.size()));
+    return QpStatus::kInvalidInput;
+  }
+  if (n != n_ || me != me_ || mi != mi_) reserve(n, me, mi);
+  if (!qp.hessian.allFinite() || !qp.linear.allFinite() || !qp.eq_matrix.allFinite() ||
+      !qp.eq_rhs.allFinite() || !qp.ineq_matrix.allFinite() || !valid_bounds(qp.ineq_lower, qp.ineq_upper) ||
+      !valid_bounds(qp.var_lower, qp.var_upper)) {
+    solution.set_message("invalid input: the problem data contain NaN or infinite values "
+                         "(only bounds may be infinite: lower = -inf, upper = +inf)");
+    return QpStatus::kInvalidInput;
+  }
+  const double tol = options_.feasibility_tolerance;
+  for (int i = 0; i < n; ++i) {
+    if (qp.var_lower[i] > qp.var_upper[i]) {
+      solution.set_message("infeasible: variable %d has lower bound %g > upper bound %g", i,
+                           qp.var_lower[i], qp.var_upper[i]);
+      solution.invalidate();
+      return QpStatus::kInfeasible;
+    }
+  }
+  ineq_norm_.noalias() = qp.ineq_matrix.rowwise().norm();
+  for (int k = 0; k < mi; ++k) {
+    if (qp.ineq_lower[k] > qp.ineq_upper[k]) {
+      solution.set_message("infeasible: constraint row %d has lower bound %g > upper bound %g",
+                           k, qp.ineq_lower[k], qp.ineq_upper[k]);
+      solution.invalidate();
+      return QpStatus::kInfeasible;
+    }
+    if (ineq_norm_[k] == 0.0 && (qp.ineq_lower[k] > tol || qp.ineq_upper[k] < -tol)) {
+      solution.set_message("infeasible: constraint row %d is all zeros but requires %g <= 0 <= %g",
+                           k, qp.ineq_lower[k], qp.ineq_upper[k]);
+      solution.invalidate();
+      solution.eq_dual.setZero();
+      solution.ineq_dual.setZero();
+      solution.var_dual.setZero();
+      solution.ineq_dual[k] = qp.ineq_lower[k] > tol ? -1.0 : 1.0;  // Farkas: 0·x = 0 ∉ [l, u]
+      return QpStatus::kInfeasible;
+    }
+  }
+  return QpStatus::kOptimal;
+}
+
+// x = −H⁻¹g = −J₀J₀ᵀg, J = J₀, an empty active set, and the last non-zero of every row.
+void GoldfarbIdnaniSolver::start_from_unconstrained_minimum(const DenseQp& qp) {
+  const int n = n_;
+  work_.noalias() = j_initial_.triangularView<Eigen::Lower>().transpose() * qp.linear;
+  x_free_.noalias() = j_initial_.triangularView<Eigen::Lower>() * work_;
+  x_free_ = -x_free_;
+  j_ = j_initial_;
+  for (int k = 0; k < n; ++k) top_[k] = k;
+  q_ = 0;
+  std::fill(state_.begin(), state_.end(), kInactive);
+  for (int c = 0; c < me_ + mi_; ++c) {
+    const auto row = c < me_ ? qp.eq_matrix.row(c) : qp.ineq_matrix.row(c - me_);
+    int last = n - 1;
+    while (last > 0 && row[last] == 0.0) --last;
+    last_nonzero_[c] = last;
   }
 }
 
-bool GoldfarbIdnaniSolver::factor_hessian(const DenseQp& qp, QpSolution& solution) {
-  const double eps = options_.hessian_regularization;
-  if (factor_valid_ && eps == factored_regularization_ &&
-      qp.hessian == factored_hessian_) {
-    reused_factorization_ = true;
-    return true;
-  }
-  reused_factorization_ = false;
-  factor_valid_ = false;
-  factored_hessian_ = qp.hessian;
-  const int n = n_;
-  for (int j = 0; j < n; ++j) {  // L̃ factors the reversed lower triangle: P H P
-    for (int i = j; i < n; ++i) cholesky_(i, j) = qp.hessian(n - 1 - j, n - 1 - i);
-  }
-  cholesky_.diagonal().array() += eps;
-  // Left-looking Cholesky, one matrix-vector product per column: at these sizes it beats
-  // Eigen's blocked LLT, whose 8-wide blocks spend more in packing than in arithmetic.
-  // A pivot at rounding level (≤ ε·max diag) means H is singular to working precision.
-  const double pivot_floor =
-      std::numeric_limits<double>::epsilon() * (n > 0 ? cholesky_.diagonal().cwiseAbs().maxCoeff() : 0.0);
-  bool positive_definite = true;
-  int failed_variable = -1;
-  double failed_pivot = 0.0;
-  for (int j = 0; j < n && positive_definite; ++j) {
-    if (j > 0) {
-      cholesky_.col(j).tail(n - j).noalias() -=
-          cholesky_.block(j, 0, n - j, j) * cholesky_.row(j).head(j).transpose();
+// Adds the equalities (never dropped later), sparsest first. Dependent ones are skipped and
+// must be consistent with the others at their minimum; an inconsistent one is infeasible,
+// certified by its combination with the rows it depends on (row_i − Σ r_j row_j = 0 while
+// the right-hand sides disagree).
+QpStatus GoldfarbIdnaniSolver::add_equalities(const DenseQp& qp, QpSolution& solution) {
+  for (int i = 0; i < me_; ++i) eq_order_[i] = i;
+  std::sort(eq_order_.begin(), eq_order_.end(), [this](int a, int b) {
+    return last_nonzero_[a] != last_nonzero_[b] ? last_nonzero_[a] < last_nonzero_[b] : a < b;
+  });
+  bool any_dependent = false;
+  for (int i : eq_order_) {
+    compute_d(qp, ref(i, 1));
+    if (!add_active(i, 1)) {
+      state_[i] = kDependentEquality;
+      any_dependent = true;
     }
-    const double pivot = cholesky_(j, j);
-    if (!(pivot > pivot_floor) || !std::isfinite(pivot)) {
-      positive_definite = false;
-      failed_variable = n - 1 - j;
-      failed_pivot = pivot;
-      break;
-    }
-    cholesky_(j, j) = std::sqrt(pivot);
-    cholesky_.col(j).tail(n - j - 1) /= cholesky_(j, j);
   }
-  if (!positive_definite) {
+  if (!any_dependent) return QpStatus::kOptimal;
+  solve_on_active_set(qp);
+  const double tol = options_.feasibility_tolerance;
+  for (int i = 0; i < me_; ++i) {
+    if (state_[i] != kDependentEquality) continue;
+    const double residual = qp.eq_matrix.row(i).dot(x_) - qp.eq_rhs[i];
+    if (std::abs(residual) <= tol * std::max(1.0, qp.eq_matrix.row(i).norm())) continue;
     solution.set_message(
-        "not convex: the Hessian%s is not positive definite (Cholesky pivot %g at variable "
-        "%d); for a positive semi-definite problem set hessian_regularization > 0",
-        eps > 0 ? " plus regularization" : "", failed_pivot, failed_variable);
-    return false;
+        "infeasible: equality row %d is linearly dependent on the other equalities but "
+        "inconsistent with them (residual %g)",
+        i, residual);
+    solution.invalidate();
+    solution.eq_dual.setZero();
+    solution.ineq_dual.setZero();
+    solution.var_dual.setZero();
+    compute_d(qp, ref(i, 1));
+    r_step_.head(q_) = d_.head(q_);
+    r_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solveInPlace(r_step_.head(q_));
+    const double sign = residual > 0 ? 1.0 : -1.0;  // support bᵀy = −|residual| < 0
+    solution.eq_dual[i] = sign;
+    for (int j = 0; j < q_; ++j) solution.eq_dual[active_[j]] -= sign * r_step_[j];
+    const double largest = solution.eq_dual.lpNorm<Eigen::Infinity>();
+    solution.eq_dual /= largest;
+    return QpStatus::kInfeasible;
   }
-  // L̃⁻¹ row by row: row i is −L̃(i, 0:i) L̃⁻¹(0:i, 0:i) / L̃(i, i), one triangular
-  // matrix-vector product per row (n calls, n³/6 multiply-adds).
-  for (int i = 0; i < n; ++i) {
-    const double inverse_diagonal = 1.0 / cholesky_(i, i);
-    if (i > 0) {
-      work_.head(i).noalias() = inverse_.topLeftCorner(i, i).triangularView<Eigen::Lower>().transpose() *
-                                cholesky_.row(i).head(i).transpose();
-      inverse_.row(i).head(i) = -inverse_diagonal * work_.head(i).transpose();
+  return QpStatus::kOptimal;
+}
+
+// Adds the previous optimum's active inequalities, takes the minimum on that set and drops
+// negative multipliers until the pair is dual feasible.
+void GoldfarbIdnaniSolver::hot_start(const DenseQp& qp) {
+  if (options_.warm_start) {
+    for (int k = 0; k < previous_count_; ++k) {
+      const int id = previous_active_[k];
+      const ConstraintRef c = ref(id, previous_side_[k]);
+      if (!std::isfinite(rhs(qp, c))) continue;
+      if (c.kind == ConstraintRef::Kind::kGeneralRow && ineq_norm_[c.index] == 0.0) continue;
+      compute_d(qp, c);
+      add_active(id, c.side);
     }
-    inverse_(i, i) = inverse_diagonal;
   }
-  j_initial_.setZero();
-  for (int j = 0; j < n; ++j) {
-    for (int i = j; i < n; ++i) j_initial_(i, j) = inverse_(n - 1 - j, n - 1 - i);
+  solve_on_active_set(qp);
+  while (q_ > 0) {
+    int worst = -1;
+    double worst_u = 0.0;
+    for (int j = 0; j < q_; ++j) {
+      if (active_[j] >= me_ && u_[j] < worst_u) {
+        worst_u = u_[j];
+        worst = j;
+      }
+    }
+    if (worst < 0) break;
+    remove_active(worst);
+    solve_on_active_set(qp);
   }
-  factored_regularization_ = eps;
-  factor_valid_ = true;
-  return true;
+}
+
+// The inactive constraint with the most negative normalized slack (general rows divided by
+// max(1, ‖row‖)); false when none is violated by more than the feasibility tolerance.
+bool GoldfarbIdnaniSolver::most_violated(const DenseQp& qp, int& id, int& side) {
+  const int me = me_, mi = mi_;
+  id = -1;
+  side = 0;
+  double worst = 0.0;
+  if (mi > 0) ineq_value_.noalias() = qp.ineq_matrix * x_;
+  for (int k = 0; k < mi; ++k) {
+    const int c = me + k;
+    if (state_[c] != kInactive || ineq_norm_[k] == 0.0) continue;
+    const double scale = 1.0 / std::max(1.0, ineq_norm_[k]);
+    const double below = (ineq_value_[k] - qp.ineq_lower[k]) * scale;
+    const double above = (qp.ineq_upper[k] - ineq_value_[k]) * scale;
+    if (below < worst) { worst = below; id = c; side = 1; }
+    if (above < worst) { worst = above; id = c; side = -1; }
+  }
+  for (int i = 0; i < n_; ++i) {
+    const int c = me + mi + i;
+    if (state_[c] != kInactive) continue;
+    const double below = x_[i] - qp.var_lower[i];
+    const double above = qp.var_upper[i] - x_[i];
+    if (below < worst) { worst = below; id = c; side = 1; }
+    if (above < worst) { worst = above; id = c; side = -1; }
+  }
+  return id >= 0 && worst < -options_.feasibility_tolerance;
+}
+
+// Steps towards satisfying constraint p (primal along z = J₂d₂, dual along r = R⁻¹d₁),
+// dropping constraints whose multiplier reaches zero, until p can be added.
+QpStatus GoldfarbIdnaniSolver::satisfy(const DenseQp& qp, int p, int p_side,
+                                       QpSolution& solution) {
+  const ConstraintRef cp = ref(p, p_side);
+  const int n = n_;
+  double slack = normal_dot(qp, cp, x_) - rhs(qp, cp);
+  double u_plus = 0.0;
+  for (;;) {
+    if (++solution.iterations > options_.max_iterations) {
+      solution.set_message("max iterations: %d active-set changes without reaching the "
+                           "optimum (options.max_iterations)",
+                           options_.max_iterations);
+      return QpStatus::kMaxIterations;
+    }
+    const int q = q_;
+    compute_d(qp, cp);
+    const double outside = outside_active_span();
+    const bool dependent = is_dependent(outside);
+    r_step_.head(q) = d_.head(q);
+    r_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(r_step_.head(q));
+    double t_partial = kInf;
+    int drop = -1;
+    for (int j = 0; j < q; ++j) {
+      if (active_[j] < me_ || r_step_[j] <= 0.0) continue;
+      const double t = u_[j] / r_step_[j];
+      if (t < t_partial) {
+        t_partial = t;
+        drop = j;
+      }
+    }
+    const double t_full = dependent ? kInf : -slack / outside;
+    if (t_full == kInf && t_partial == kInf) {
+      return infeasible_with_certificate(qp, p, p_side, slack, solution);
+    }
+    const double t = std::min(t_full, t_partial);
+    if (!dependent) {
+      z_.noalias() = j_.rightCols(n - q) * d_.tail(n - q);
+      x_.noalias() += t * z_;
+      slack += t * outside;
+    }
+    u_.head(q).noalias() -= t * r_step_.head(q);
+    u_plus += t;
+    if (t_full <= t_partial) {
+      add_active(p, p_side);  // d_ still holds Jᵀn_p for the current J
+      u_[q_ - 1] = u_plus;
+      return QpStatus::kOptimal;
+    }
+    remove_active(drop);
+  }
+}
+
+// p is violated (by −slack) and its normal is a combination n_p = Σ r_j n_j of the active
+// normals with r_j ≤ 0 on every active inequality (r = R⁻¹d₁ in r_step_). Then λ_p = 1,
+// λ_j = −r_j is a Farkas certificate: Σ λ n = 0 with λ ≥ 0 on inequalities, while
+// Σ λ b = b_p − n_pᵀx = −slack > 0 (the active constraints are tight at x). It is written
+// into the duals, scaled to a largest entry of 1.
+QpStatus GoldfarbIdnaniSolver::infeasible_with_certificate(const DenseQp& qp, int p, int p_side,
+                                                           double slack, QpSolution& solution) {
+  char what[96];
+  const ConstraintRef cp = ref(p, p_side);
+  describe(cp, what, sizeof what);
+  solution.set_message(
+      "infeasible: the %s is violated by %g and cannot be satisfied together with the "
+      "%d active constraints",
+      what, -slack, q_);
+  solution.invalidate();
+  solution.eq_dual.setZero();
+  solution.ineq_dual.setZero();
+  solution.var_dual.setZero();
+  add_to_dual(cp, 1.0, solution);
+  for (int j = 0; j < q_; ++j) add_to_dual(ref(active_[j], active_side_[j]), -r_step_[j], solution);
+  const double largest = std::max({solution.eq_dual.lpNorm<Eigen::Infinity>(),
+                                   solution.ineq_dual.lpNorm<Eigen::Infinity>(),
+                                   solution.var_dual.lpNorm<Eigen::Infinity>()});
+  solution.eq_dual /= largest;
+  solution.ineq_dual /= largest;
+  solution.var_dual /= largest;
+  return QpStatus::kInfeasible;
 }
 
 QpStatus GoldfarbIdnaniSolver::solve(const DenseQp& qp, QpSolution& solution) {
@@ -280,192 +517,26 @@ QpStatus GoldfarbIdnaniSolver::solve(const DenseQp& qp, QpSolution& solution) {
       solution.ineq_dual.size() != mi || solution.var_dual.size() != n) {
     solution.resize(n, me, mi);
   }
+  // On failure every number is NaN, except the Farkas certificate of an infeasible problem
+  // (written into the duals by the step that proved it).
+  // (written into the duals by the step that proved it; the other infeasible exits
+  // invalidate everything themselves).
   auto fail = [&](QpStatus status) {
     solution.status = status;
-    solution.invalidate();
+    if (status != QpStatus::kInfeasible) solution.invalidate();
     return status;
   };
-  if (qp.hessian.rows() != n || qp.hessian.cols() != n || qp.eq_matrix.rows() != me ||
-      qp.eq_matrix.cols() != n || qp.ineq_matrix.rows() != mi || qp.ineq_matrix.cols() != n ||
-      qp.ineq_upper.size() != mi || qp.var_lower.size() != n || qp.var_upper.size() != n) {
-    solution.set_message(
-        "invalid input: inconsistent sizes (n = %d from the linear term; hessian %dx%d, "
-        "eq_matrix %dx%d, ineq_matrix %dx%d, var bounds %d/%d)",
-        n, int(qp.hessian.rows()), int(qp.hessian.cols()), int(qp.eq_matrix.rows()),
-        int(qp.eq_matrix.cols()), int(qp.ineq_matrix.rows()), int(qp.ineq_matrix.cols()),
-        int(qp.var_lower.size()), int(qp.var_upper.size()));
-    return fail(QpStatus::kInvalidInput);
-  }
-  if (n != n_ || me != me_ || mi != mi_) reserve(n, me, mi);
-
-  if (!qp.hessian.allFinite() || !qp.linear.allFinite() || !qp.eq_matrix.allFinite() ||
-      !qp.eq_rhs.allFinite() || !qp.ineq_matrix.allFinite() ||
-      !finite_or_nan_free(qp.ineq_lower) || !finite_or_nan_free(qp.ineq_upper) ||
-      !finite_or_nan_free(qp.var_lower) || !finite_or_nan_free(qp.var_upper)) {
-    solution.set_message("invalid input: the problem data contain NaN or infinite values "
-                         "(only bounds may be infinite)");
-    return fail(QpStatus::kInvalidInput);
-  }
-  const double tol = options_.feasibility_tolerance;
-  for (int i = 0; i < n; ++i) {
-    if (qp.var_lower[i] > qp.var_upper[i]) {
-      solution.set_message("infeasible: variable %d has lower bound %g > upper bound %g", i,
-                           qp.var_lower[i], qp.var_upper[i]);
-      return fail(QpStatus::kInfeasible);
-    }
-  }
-  ineq_norm_.noalias() = qp.ineq_matrix.rowwise().norm();
-  for (int k = 0; k < mi; ++k) {
-    if (qp.ineq_lower[k] > qp.ineq_upper[k]) {
-      solution.set_message("infeasible: constraint row %d has lower bound %g > upper bound %g",
-                           k, qp.ineq_lower[k], qp.ineq_upper[k]);
-      return fail(QpStatus::kInfeasible);
-    }
-    if (ineq_norm_[k] == 0.0 && (qp.ineq_lower[k] > tol || qp.ineq_upper[k] < -tol)) {
-      solution.set_message("infeasible: constraint row %d is all zeros but requires %g <= 0 <= %g",
-                           k, qp.ineq_lower[k], qp.ineq_upper[k]);
-      return fail(QpStatus::kInfeasible);
-    }
-  }
-
+  QpStatus status = check_input(qp, solution);
+  if (status != QpStatus::kOptimal) return fail(status);
   if (!factor_hessian(qp, solution)) return fail(QpStatus::kNotConvex);
-
-  // Unconstrained minimum x_free = −H⁻¹ g = −J₀ J₀ᵀ g.
-  work_.noalias() = j_initial_.triangularView<Eigen::Lower>().transpose() * qp.linear;
-  x_free_.noalias() = j_initial_.triangularView<Eigen::Lower>() * work_;
-  x_free_ = -x_free_;
-  j_ = j_initial_;
-  for (int k = 0; k < n; ++k) top_[k] = k;
-  q_ = 0;
-  std::fill(state_.begin(), state_.end(), kInactive);
-  for (int c = 0; c < me + mi; ++c) {
-    const auto row = c < me ? qp.eq_matrix.row(c) : qp.ineq_matrix.row(c - me);
-    int last = n - 1;
-    while (last > 0 && row[last] == 0.0) --last;
-    last_nonzero_[c] = last;
-  }
-
-  // Equalities first (never dropped; sparsest first), then the previous active inequalities.
-  for (int i = 0; i < me; ++i) eq_order_[i] = i;
-  std::sort(eq_order_.begin(), eq_order_.end(), [this](int a, int b) {
-    return last_nonzero_[a] != last_nonzero_[b] ? last_nonzero_[a] < last_nonzero_[b] : a < b;
-  });
-  for (int i : eq_order_) {
-    compute_d(qp, i, 1);
-    if (!add_active(i, 1)) state_[i] = kDependentEquality;
-  }
-  if (options_.warm_start) {
-    for (int k = 0; k < previous_count_; ++k) {
-      const int c = previous_active_[k];
-      const int side = previous_side_[k];
-      if (!std::isfinite(rhs(qp, c, side))) continue;
-      if (c < me + mi && ineq_norm_[c - me] == 0.0) continue;
-      compute_d(qp, c, side);
-      add_active(c, side);
-    }
-  }
-  solve_on_active_set(qp);
-  while (q_ > 0) {
-    int worst = -1;
-    double worst_u = 0.0;
-    for (int j = 0; j < q_; ++j) {
-      if (active_[j] >= me && u_[j] < worst_u) {
-        worst_u = u_[j];
-        worst = j;
-      }
-    }
-    if (worst < 0) break;
-    remove_active(worst);
-    solve_on_active_set(qp);
-  }
-  for (int i = 0; i < me; ++i) {
-    if (state_[i] != kDependentEquality) continue;
-    const double residual = qp.eq_matrix.row(i).dot(x_) - qp.eq_rhs[i];
-    if (std::abs(residual) > tol * std::max(1.0, qp.eq_matrix.row(i).norm())) {
-      solution.set_message(
-          "infeasible: equality row %d is linearly dependent on the other equalities but "
-          "inconsistent with them (residual %g)",
-          i, residual);
-      return fail(QpStatus::kInfeasible);
-    }
-  }
-
-  // Dual iterations: add the most violated constraint until none is violated.
-  for (;;) {
-    int p = -1, p_side = 0;
-    double worst = 0.0;  // most negative normalized slack
-    if (mi > 0) ineq_value_.noalias() = qp.ineq_matrix * x_;
-    for (int k = 0; k < mi; ++k) {
-      const int c = me + k;
-      if (state_[c] != kInactive || ineq_norm_[k] == 0.0) continue;
-      const double scale = 1.0 / std::max(1.0, ineq_norm_[k]);
-      const double below = (ineq_value_[k] - qp.ineq_lower[k]) * scale;
-      const double above = (qp.ineq_upper[k] - ineq_value_[k]) * scale;
-      if (below < worst) { worst = below; p = c; p_side = 1; }
-      if (above < worst) { worst = above; p = c; p_side = -1; }
-    }
-    for (int i = 0; i < n; ++i) {
-      const int c = me + mi + i;
-      if (state_[c] != kInactive) continue;
-      const double below = x_[i] - qp.var_lower[i];
-      const double above = qp.var_upper[i] - x_[i];
-      if (below < worst) { worst = below; p = c; p_side = 1; }
-      if (above < worst) { worst = above; p = c; p_side = -1; }
-    }
-    if (p < 0 || worst >= -tol) break;
-
-    // Step towards satisfying p, dropping constraints whose multiplier reaches zero.
-    double slack = normal_dot(qp, p, p_side, x_) - rhs(qp, p, p_side);
-    double u_plus = 0.0;
-    for (;;) {
-      if (++solution.iterations > options_.max_iterations) {
-        solution.set_message("max iterations: %d active-set changes without reaching the "
-                             "optimum (options.max_iterations)",
-                             options_.max_iterations);
-        return fail(QpStatus::kMaxIterations);
-      }
-      const int q = q_;
-      compute_d(qp, p, p_side);
-      const double outside = d_.tail(n - q).squaredNorm();
-      const double dep = options_.dependency_tolerance;
-      const bool dependent = q >= n || outside == 0.0 || outside <= dep * dep * d_.squaredNorm();
-      r_step_.head(q) = d_.head(q);
-      r_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(r_step_.head(q));
-      double t_partial = kInf;
-      int drop = -1;
-      for (int j = 0; j < q; ++j) {
-        if (active_[j] < me || r_step_[j] <= 0.0) continue;
-        const double t = u_[j] / r_step_[j];
-        if (t < t_partial) {
-          t_partial = t;
-          drop = j;
-        }
-      }
-      const double t_full = dependent ? kInf : -slack / outside;
-      if (t_full == kInf && t_partial == kInf) {
-        char what[96];
-        describe(qp, p, p_side, what, sizeof what);
-        solution.set_message(
-            "infeasible: the %s is violated by %g and cannot be satisfied together with the "
-            "%d active constraints",
-            what, -slack, q);
-        return fail(QpStatus::kInfeasible);
-      }
-      const double t = std::min(t_full, t_partial);
-      if (!dependent) {
-        z_.noalias() = j_.rightCols(n - q) * d_.tail(n - q);
-        x_.noalias() += t * z_;
-        slack += t * outside;
-      }
-      u_.head(q).noalias() -= t * r_step_.head(q);
-      u_plus += t;
-      if (t_full <= t_partial) {
-        add_active(p, p_side);  // d_ still holds Jᵀn_p for the current J
-        u_[q_ - 1] = u_plus;
-        break;
-      }
-      remove_active(drop);
-    }
+  start_from_unconstrained_minimum(qp);
+  status = add_equalities(qp, solution);
+  if (status != QpStatus::kOptimal) return fail(status);
+  hot_start(qp);
+  int p = -1, p_side = 0;
+  while (most_violated(qp, p, p_side)) {
+    status = satisfy(qp, p, p_side, solution);
+    if (status != QpStatus::kOptimal) return fail(status);
   }
   return finish(qp, solution);
 }
@@ -489,19 +560,11 @@ QpStatus GoldfarbIdnaniSolver::finish(const DenseQp& qp, QpSolution& solution) {
   solution.var_dual.setZero();
   previous_count_ = 0;
   for (int j = 0; j < q_; ++j) {
-    const int c = active_[j];
-    const int side = active_side_[j];
-    if (c < me_) {
-      solution.eq_dual[c] = -u_[j];
-      continue;
-    }
-    if (c < me_ + mi_) {
-      solution.ineq_dual[c - me_] = side > 0 ? -u_[j] : u_[j];
-    } else {
-      solution.var_dual[c - me_ - mi_] = side > 0 ? -u_[j] : u_[j];
-    }
-    previous_active_[previous_count_] = c;
-    previous_side_[previous_count_] = static_cast<int8_t>(side);
+    const ConstraintRef c = ref(active_[j], active_side_[j]);
+    add_to_dual(c, u_[j], solution);
+    if (c.kind == ConstraintRef::Kind::kEquality) continue;
+    previous_active_[previous_count_] = active_[j];
+    previous_side_[previous_count_] = static_cast<int8_t>(c.side);
     ++previous_count_;
   }
   solution.objective = qp.objective(x_);

@@ -73,16 +73,38 @@ class GoldfarbIdnaniSolver final : public QpSolver {
   int active_set_size() const { return q_; }
 
  private:
-  // Constraint ids: [0, me) equalities, [me, me+mi) general rows, [me+mi, me+mi+n) bounds.
-  // A side of +1 means "row·x ≥ lower" (and "row·x = rhs" for equalities), -1 "row·x ≤ upper".
+  // Constraints are numbered by one id: [0, me) equalities, [me, me+mi) general rows,
+  // [me+mi, me+mi+n) variable bounds. A side of +1 means "row·x ≥ lower" (and "row·x = rhs"
+  // for equalities), −1 "row·x ≤ upper". ConstraintRef is the decoded form: ids are decoded
+  // in ref() only.
+  struct ConstraintRef {
+    enum class Kind : int8_t { kEquality, kGeneralRow, kBound };
+    Kind kind;
+    int index;  // row of eq_matrix / ineq_matrix, or the variable
+    int side;   // +1 lower (or equality), −1 upper
+  };
+  ConstraintRef ref(int id, int side) const;
+
+  QpStatus check_input(const DenseQp& qp, QpSolution& solution);
   bool factor_hessian(const DenseQp& qp, QpSolution& solution);
-  double normal_dot(const DenseQp& qp, int c, int side, const Eigen::VectorXd& v) const;
-  double rhs(const DenseQp& qp, int c, int side) const;
-  void compute_d(const DenseQp& qp, int c, int side);
-  bool add_active(int c, int side);
+  void start_from_unconstrained_minimum(const DenseQp& qp);
+  QpStatus add_equalities(const DenseQp& qp, QpSolution& solution);
+  void hot_start(const DenseQp& qp);
+  bool most_violated(const DenseQp& qp, int& id, int& side);
+  QpStatus satisfy(const DenseQp& qp, int p, int p_side, QpSolution& solution);
+
+  double normal_dot(const DenseQp& qp, const ConstraintRef& c, const Eigen::VectorXd& v) const;
+  double rhs(const DenseQp& qp, const ConstraintRef& c) const;
+  void compute_d(const DenseQp& qp, const ConstraintRef& c);
+  double outside_active_span() const;
+  bool is_dependent(double outside) const;
+  bool add_active(int id, int side);
   void remove_active(int position);
   void solve_on_active_set(const DenseQp& qp);
-  void describe(const DenseQp& qp, int c, int side, char* out, int size) const;
+  void describe(const ConstraintRef& c, char* out, int size) const;
+  void add_to_dual(const ConstraintRef& c, double multiplier, QpSolution& solution) const;
+  QpStatus infeasible_with_certificate(const DenseQp& qp, int p, int p_side, double slack,
+                                       QpSolution& solution);
   QpStatus finish(const DenseQp& qp, QpSolution& solution);
 
   GoldfarbIdnaniOptions options_;
