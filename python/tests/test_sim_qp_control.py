@@ -76,7 +76,7 @@ def test_qp_infeasible_and_bad_parameter():
     b.add_constraint(x >= 2.0)
     b.add_constraint(x <= 1.0)
     p = qp.Problem(b)
-    assert p.solve() == "infeasible" and np.isnan(p.value(x)[0])
+    assert p.solve() == "primal_infeasible" and np.isnan(p.value(x)[0])
     b = qp.ProblemBuilder()
     x = b.add_variables(2)
     b.minimize(qp.squared_norm(x - b.add_vector_parameter(2, lambda: np.zeros(3))))

@@ -74,7 +74,7 @@ TEST(Problem, ConstantHessianIsFactoredOnce) {
   b.minimize(squared_norm(m * x) + squared_norm(x) + dot(Eigen::VectorXd::Ones(4), x) * s);
   b.add_constraint(range(-1.0, x, 1.0));
   Problem problem(std::move(b));
-  auto& solver = dynamic_cast<GoldfarbIdnaniSolver&>(problem.solver());
+  auto& solver = dynamic_cast<AutoSolver&>(problem.solver()).active_set();
   problem.solve();
   EXPECT_FALSE(solver.reused_factorization());
   shift = 3.0;

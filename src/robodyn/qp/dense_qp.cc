@@ -33,13 +33,14 @@ double DenseQp::objective(const Eigen::Ref<const Eigen::VectorXd>& x) const {
 
 std::string_view to_string(QpStatus status) {
   switch (status) {
-    case QpStatus::kNotSolved: return "not solved";
+    case QpStatus::kNotSolved: return "not_solved";
     case QpStatus::kOptimal: return "optimal";
-    case QpStatus::kInfeasible: return "infeasible";
-    case QpStatus::kUnbounded: return "unbounded";
-    case QpStatus::kNotConvex: return "not convex";
-    case QpStatus::kMaxIterations: return "max iterations";
-    case QpStatus::kInvalidInput: return "invalid input";
+    case QpStatus::kInfeasible: return "primal_infeasible";
+    case QpStatus::kUnbounded: return "dual_infeasible";
+    case QpStatus::kNotConvex: return "not_convex";
+    case QpStatus::kMaxIterations: return "max_iterations";
+    case QpStatus::kInvalidInput: return "invalid_input";
+    case QpStatus::kNumericalError: return "numerical_error";
   }
   return "unknown";
 }

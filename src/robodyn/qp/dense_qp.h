@@ -54,13 +54,21 @@ enum class QpStatus {
   kNotConvex,      // H is not positive definite (and no regularization makes it so)
   kMaxIterations,  // the iteration limit was reached first
   kInvalidInput,   // wrong sizes, NaN data or lower > upper where that is not infeasibility
+  kNumericalError, // the solver broke down numerically before reaching a conclusion
 };
 
-/// "optimal", "infeasible", "unbounded", "not convex", "max iterations", ...
+/// The status names of `robodyn qp-solve --json`: "optimal", "primal_infeasible",
+/// "dual_infeasible" (unbounded), "not_convex", "max_iterations", "invalid_input",
+/// "numerical_error", "not_solved".
 std::string_view to_string(QpStatus status);
 
 /// The answer of a solve. When status != kOptimal every number here is NaN (never garbage
-/// that looks like a solution) and `message()` says what went wrong.
+/// that looks like a solution) and `message()` says what went wrong — except for the
+/// certificates of an infeasible problem: with kInfeasible the duals may hold a Farkas ray
+/// y (A_eqᵀy_eq + Aᵀy_A + y_x = 0 with a negative support b_eqᵀy_eq + Σ u·y⁺ − l·y⁻;
+/// NaN when the solver had none), and with kUnbounded x may hold a ray d (Hd = 0, A_eq d = 0,
+/// A d and d in the recession cone of the bounds, gᵀd < 0). check_primal_infeasibility and
+/// check_dual_infeasibility (sparse_qp.h) verify them.
 struct QpSolution {
   Eigen::VectorXd x;          // primal solution (n)
   Eigen::VectorXd eq_dual;    // y_eq (me)

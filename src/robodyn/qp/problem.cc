@@ -300,7 +300,11 @@ void Problem::compile(ProblemBuilder& builder) {
   } else {
     presolve_ = FixedVariablePresolve(n, me, mi, {});
   }
-  set_solver(std::make_unique<GoldfarbIdnaniSolver>(options_.solver));
+  AutoSolverOptions solver_options;
+  solver_options.method = options_.method;
+  solver_options.active_set = options_.solver;
+  solver_options.interior_point = options_.interior_point;
+  set_solver(std::make_unique<AutoSolver>(solver_options));
 }
 
 void Problem::set_solver(std::unique_ptr<QpSolver> solver) {

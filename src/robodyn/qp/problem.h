@@ -18,7 +18,8 @@
 // solve advances the parameters' clock (so each parameter's function runs at most once,
 // and only if something needs it), rewrites the non-constant coefficient blocks and
 // right-hand sides into preallocated matrices, presolves, and calls the solver (by default
-// the Goldfarb–Idnani solver, warm-started from the previous active set).
+// the AutoSolver: Goldfarb–Idnani warm-started from the previous active set, or the
+// interior-point method for semi-definite and large problems).
 #pragma once
 
 #include <memory>
@@ -27,6 +28,7 @@
 
 #include "robodyn/qp/dense_qp.h"
 #include "robodyn/qp/expression.h"
+#include "robodyn/qp/auto_solver.h"
 #include "robodyn/qp/goldfarb_idnani.h"
 #include "robodyn/qp/presolve.h"
 #include "robodyn/qp/qp_solver.h"
@@ -36,8 +38,14 @@ namespace robodyn::qp {
 struct ProblemOptions {
   /// Substitute equality rows that fix single variables before solving.
   bool presolve = true;
-  /// Options of the default solver.
+  /// Options of the active-set solver (the strictly convex, warm-started path).
   GoldfarbIdnaniOptions solver;
+  /// Which method solves (auto_solver.h). kAuto: the warm-started active-set method, and the
+  /// interior-point method when H is only positive semi-definite (an LP, a least-squares
+  /// term on a few variables) or the problem is large.
+  QpMethod method = QpMethod::kAuto;
+  /// Options of the interior-point method.
+  InteriorPointOptions interior_point;
 };
 
 /// Names a constraint of a problem (returned by ProblemBuilder::add_constraint).
