@@ -31,10 +31,11 @@ int steps_from_environment() {
 const int kSteps = steps_from_environment();
 constexpr double kKktLimit = 1e-9;
 
-// Forwards to the Goldfarb–Idnani solver and records the duration of each call.
+// Forwards to the solver Problem uses by default (AutoSolver: Goldfarb–Idnani on this
+// strictly convex QP) and records the duration of each call.
 class TimedSolver final : public QpSolver {
  public:
-  explicit TimedSolver(const GoldfarbIdnaniOptions& options) : solver_(options) {}
+  explicit TimedSolver(const GoldfarbIdnaniOptions& options) : solver_({.active_set = options}) {}
   void reserve(int n, int me, int mi) override { solver_.reserve(n, me, mi); }
   QpStatus solve(const DenseQp& qp, QpSolution& solution) override {
     const auto start = Clock::now();
@@ -43,11 +44,11 @@ class TimedSolver final : public QpSolver {
     return status;
   }
   void forget_warm_start() override { solver_.forget_warm_start(); }
-  std::string_view name() const override { return "timed goldfarb-idnani"; }
+  std::string_view name() const override { return "timed auto"; }
   double last_us = 0;
 
  private:
-  GoldfarbIdnaniSolver solver_;
+  AutoSolver solver_;
 };
 
 // CPU time of this thread, µs: unlike the wall clock it excludes time spent preempted,

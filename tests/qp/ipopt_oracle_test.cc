@@ -8,6 +8,7 @@
 #include "ipopt_qp.h"
 #include "random_qp.h"
 #include "robodyn/qp/goldfarb_idnani.h"
+#include "robodyn/qp/interior_point.h"
 #include "robodyn/qp/qps_reader.h"
 
 namespace robodyn::qp {
@@ -54,9 +55,31 @@ TEST(IpoptOracle, RandomQpsAgree) {
   }
 }
 
+// Semi-definite (rank < n) and linear (rank 0) problems through the interior-point method:
+// the minimizer need not be unique, so the objectives are compared (and the accuracy
+// contract checked on our side); n from 5 to 300, plus the strictly convex case.
+TEST(IpoptOracle, SemidefiniteAndLinearProblemsAgreeInObjective) {
+  struct Case { testing::RandomQpSizes sizes; int rank; };
+  for (const Case& c : {Case{{5, 1, 4}, 2}, Case{{40, 6, 50}, 0}, Case{{80, 10, 60}, 30},
+                        Case{{150, 20, 120}, 149}, Case{{300, 30, 200}, 60}}) {
+    for (unsigned seed = 1; seed <= 2; ++seed) {
+      const DenseQp qp = testing::random_psd_qp(c.sizes, c.rank, seed);
+      QpSolution s;
+      InteriorPointSolver solver;
+      const std::string what = "n = " + std::to_string(c.sizes.n) + ", rank " + std::to_string(c.rank);
+      ASSERT_EQ(solver.solve(qp, s), QpStatus::kOptimal) << what << ": " << s.message();
+      EXPECT_LE(relative_accuracy(to_sparse(qp), s).max(), 1e-9) << what;
+      const auto ipopt = solve_with_ipopt(qp);
+      ASSERT_EQ(ipopt->status, Ipopt::SUCCESS) << what;
+      const double f_ipopt = qp.objective(ipopt->x);
+      EXPECT_NEAR(s.objective, f_ipopt, 1e-6 * (1.0 + std::abs(f_ipopt))) << what;
+    }
+  }
+}
+
 TEST(IpoptOracle, HockSchittkowskiFilesAgree) {
   for (const char* file : {"hs21.qps", "hs35.qps", "hs76.qps"}) {
-    expect_agreement(read_qps(std::string(ROBODYN_QP_TEST_DATA) + "/" + file).qp, file);
+    expect_agreement(read_qps(std::string(ROBODYN_QP_TEST_DATA) + "/" + file).dense(), file);
   }
 }
 

@@ -51,3 +51,35 @@ inline DenseQp random_qp(RandomQpSizes sizes, unsigned seed) {
 }
 
 }  // namespace robodyn::qp::testing
+
+namespace robodyn::qp::testing {
+
+// A positive semi-definite variant: H = MᵀM/n with M of `rank` rows (rank 0: an LP), every
+// variable boxed around x_feasible so that the problem is bounded.
+inline DenseQp random_psd_qp(RandomQpSizes sizes, int rank, unsigned seed) {
+  DenseQp qp = random_qp(sizes, seed);
+  std::mt19937 rng(seed + 1000);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  const int n = sizes.n;
+  Eigen::MatrixXd m(rank, n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < rank; ++i) m(i, j) = normal(rng);
+  qp.hessian = m.transpose() * m / n;
+  for (int i = 0; i < n; ++i) {
+    const double center = std::isfinite(qp.var_lower[i]) ? qp.var_lower[i] + 0.25 : 0.0;
+    if (!std::isfinite(qp.var_lower[i])) qp.var_lower[i] = center - 1.0 - uniform(rng);
+    if (!std::isfinite(qp.var_upper[i])) qp.var_upper[i] = qp.var_lower[i] + 1.0 + uniform(rng);
+  }
+  // Re-centre the rows on a point inside the box so the problem stays feasible.
+  const Eigen::VectorXd inside = 0.5 * (qp.var_lower + qp.var_upper);
+  qp.eq_rhs = qp.eq_matrix * inside;
+  const Eigen::VectorXd ax = qp.ineq_matrix * inside;
+  for (int k = 0; k < qp.num_inequalities(); ++k) {
+    if (std::isfinite(qp.ineq_lower[k])) qp.ineq_lower[k] = ax[k] - uniform(rng);
+    if (std::isfinite(qp.ineq_upper[k])) qp.ineq_upper[k] = ax[k] + uniform(rng);
+  }
+  return qp;
+}
+
+}  // namespace robodyn::qp::testing

@@ -45,16 +45,34 @@ class KktSystem {
     ldlt_.analyzePattern(regularized_);
   }
 
-  // Sets W (inequality rows; 0 on equalities) and factors. False on a numerical failure.
+  // Sets W (inequality rows; 0 on equalities) and factors. The regularization starts at δ
+  // and grows by 100× (up to 1e-4) while the factorization breaks down or its pivots lose
+  // the signs of a quasi-definite matrix (positive on x, negative on z): near the solution
+  // W spans many orders of magnitude and cancellation can swamp a tiny δ. The iterative
+  // refinement against the unregularized matrix removes δ's effect on the solves. False
+  // when no δ works.
   bool factor(const Vector& w) {
     const int n = f_.n;
-    for (int j = 0; j < n + f_.m; ++j) {
-      const double exact = j < n ? base_diagonal_[j] : -w[j - n];
-      exact_.valuePtr()[diagonal_[j]] = exact;
-      regularized_.valuePtr()[diagonal_[j]] = exact + (j < n ? delta_ : -delta_);
+    for (double delta = delta_; delta <= 1e-4; delta *= 100.0) {
+      for (int j = 0; j < n + f_.m; ++j) {
+        const double exact = j < n ? base_diagonal_[j] : -w[j - n];
+        exact_.valuePtr()[diagonal_[j]] = exact;
+        regularized_.valuePtr()[diagonal_[j]] = exact + (j < n ? delta : -delta);
+      }
+      ldlt_.factorize(regularized_);
+      if (ldlt_.info() == Eigen::Success && quasi_definite()) return true;
     }
-    ldlt_.factorize(regularized_);
-    return ldlt_.info() == Eigen::Success && ldlt_.vectorD().allFinite();
+    return false;
+  }
+
+  bool quasi_definite() const {
+    const Vector& d = ldlt_.vectorD();
+    const auto& original = ldlt_.permutationPinv().indices();
+    for (Eigen::Index k = 0; k < d.size(); ++k) {
+      const bool x_row = original[k] < f_.n;
+      if (!std::isfinite(d[k]) || (x_row ? !(d[k] > 0) : !(d[k] < 0))) return false;
+    }
+    return true;
   }
 
   // Solves K₀ v = rhs: the regularized solve, refined while the residual shrinks.
