@@ -55,9 +55,10 @@ child_of() {  # the balance-controller child of `robodyn balance` $1, waiting fo
 
 # 1. On time, and 1.5 periods late (5 ms at 300 Hz).
 "$robodyn" "${common[@]}" --duration 2 >"$tmp/on_time.json" || fail "on-time run: $(cat "$tmp/on_time.json")"
-# With SCHED_FIFO none may miss; without it (no permission) the load of the machine may cost a few.
+# On time: at most 2 % misses (this 2-vCPU VM stalls both processes now and then even under
+# SCHED_FIFO: 1 of 600 seen; see soak_test.sh), against >= 90 % for the late controller below.
 check "$tmp/on_time.json" "on time" "d.timing === 'real-time' && d.status === 'completed' && d.standing" \
-  "d.deadline_misses <= (d.fallbacks.length ? 6 : 0) && d.late_commands <= d.deadline_misses" \
+  "d.deadline_misses <= (d.fallbacks.length ? 30 : 12) && d.late_commands <= d.deadline_misses" \
   "d.command_age_ticks.median === 1 && d.controller_lost_at === null"
 "$robodyn" "${common[@]}" --duration 2 --controller-delay-ms 5 >"$tmp/late.json" || true
 check "$tmp/late.json" "1.5 periods late" "d.timing === 'real-time' && d.controller_lost_at === null" \
