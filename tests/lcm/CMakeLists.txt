@@ -11,7 +11,7 @@ gtest_discover_tests(robodyn_lcm_tests TEST_PREFIX "lcm." DISCOVERY_TIMEOUT 60 P
 if(TARGET robodyn)
   add_test(NAME lcm.two_processes_udpm_in_namespace
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/two_process_test.sh $<TARGET_FILE:robodyn> ${ROBODYN_MODELS_DIR})
-  set_tests_properties(lcm.two_processes_udpm_in_namespace PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+  set_tests_properties(lcm.two_processes_udpm_in_namespace PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
   # Real time: on-time and late controllers, a killed one, a hung one replaced by hand, a dead simulator.
   add_test(NAME lcm.realtime_faults_udpm_in_namespace
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/realtime_faults_test.sh $<TARGET_FILE:robodyn> ${ROBODYN_MODELS_DIR})
