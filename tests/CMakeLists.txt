@@ -2,7 +2,10 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Linked as objects so the malloc interposition always lands in each test executable.
-add_library(robodyn_test_support OBJECT support/allocation_counter.cc)
+add_library(robodyn_test_support OBJECT support/allocation_counter.cc support/models_dir.cc)
+# Only this one object carries the checkout's path (support/models_dir.h says why).
+set_source_files_properties(support/models_dir.cc PROPERTIES
+                            COMPILE_DEFINITIONS ROBODYN_MODELS_DIR_PATH="${ROBODYN_MODELS_DIR}")
 target_include_directories(robodyn_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support
                                                        ${PROJECT_SOURCE_DIR}/src)
 

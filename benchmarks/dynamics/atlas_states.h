@@ -17,7 +17,7 @@
 namespace robodyn::bench {
 
 /// The model every row of the table is measured on: floating-base Atlas, fixed joints merged.
-inline std::string atlas_urdf() { return ROBODYN_MODELS_DIR "/atlas/atlas.urdf"; }
+inline std::string atlas_urdf() { return std::string(ROBODYN_MODELS_DIR) + "/atlas/atlas.urdf"; }
 
 inline constexpr int kStatePoolSize = 128;
 inline constexpr std::uint32_t kStateSeed = 1;

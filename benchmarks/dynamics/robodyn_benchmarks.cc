@@ -135,7 +135,7 @@ namespace {
 // The Strandbeest (fixed base, 73 coordinates, 42 loop joints = 210 constraint rows):
 // constrained forward dynamics from a closed configuration (issue 3's benchmark).
 void BM_robodyn_strandbeest_constrained_dynamics(benchmark::State& bm) {
-  static const Mechanism beest = mechanism_from_urdf(ROBODYN_MODELS_DIR "/strandbeest/Strandbeest.urdf");
+  static const Mechanism beest = mechanism_from_urdf(std::string(ROBODYN_MODELS_DIR) + "/strandbeest/Strandbeest.urdf");
   MechanismState<double> state(beest);
   close_loops(state, 1e-12, 200);
   DynamicsResult<double> result(beest);

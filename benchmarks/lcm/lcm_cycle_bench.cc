@@ -175,7 +175,7 @@ int main(int argc, char** argv) {
             << " --no-private-network --duration " << a.duration << " --controller "
             << shell_quote(a.controller) << " --rt-priority " << a.rt_priority << " --cpu " << a.cpu
             << (a.lock_step ? " --lock-step" : "") << " --urdf "
-            << shell_quote(ROBODYN_MODELS_DIR "/atlas/atlas.urdf") << " --cycle-log "
+            << shell_quote(std::string(ROBODYN_MODELS_DIR) + "/atlas/atlas.urdf") << " --cycle-log "
             << shell_quote(round_trip_log) << " --compute-log " << shell_quote(compute_log);
     const std::string script =
         "set -e; ip link set lo up; ip link set lo multicast on; ip route add 224.0.0.0/4 dev "

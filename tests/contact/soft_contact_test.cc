@@ -9,6 +9,7 @@
 #include "robodyn/contact/contact.h"
 #include "robodyn/model/mechanism_builder.h"
 #include "robodyn/model/urdf_mechanism.h"
+#include "models_dir.h"
 
 namespace robodyn {
 namespace {

@@ -6,6 +6,7 @@
 #include "robodyn/contact/soft_contact.h"
 #include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/sim/standing.h"
+#include "models_dir.h"
 
 namespace robodyn::testing {
 

@@ -12,6 +12,7 @@
 #include "robodyn/dynamics/momentum.h"
 #include "robodyn/model/joint_kinematics.h"
 #include "robodyn/model/urdf_mechanism.h"
+#include "models_dir.h"
 
 namespace robodyn::control {
 namespace {

@@ -10,6 +10,7 @@
 #include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/model/urdf_parser.h"
 #include "robodyn/sim/standing.h"
+#include "models_dir.h"
 
 namespace robodyn::control {
 namespace {

@@ -6,6 +6,7 @@
 #include "allocation_counter.h"
 #include "dynamics_test_util.h"
 #include "robodyn/model/urdf_mechanism.h"
+#include "models_dir.h"
 
 namespace robodyn {
 namespace {

@@ -9,6 +9,7 @@
 #include "dynamics_test_util.h"
 #include "robodyn/model/joint_kinematics.h"
 #include "robodyn/model/urdf_mechanism.h"
+#include "models_dir.h"
 
 namespace robodyn::testing {
 

@@ -8,6 +8,7 @@
 #include "dynamics_test_util.h"
 #include "peers/mujoco_peer.h"
 #include "robodyn/model/urdf_mechanism.h"
+#include "models_dir.h"
 
 namespace robodyn {
 namespace {

@@ -11,6 +11,7 @@
 #include "dynamics_test_util.h"
 #include "robodyn/dynamics/loop_constraints.h"
 #include "robodyn/model/urdf_mechanism.h"
+#include "models_dir.h"
 
 namespace robodyn {
 namespace {

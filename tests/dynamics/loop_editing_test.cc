@@ -12,6 +12,7 @@
 #include "robodyn/dynamics/loop_constraints.h"
 #include "robodyn/model/mechanism_editing.h"
 #include "robodyn/model/urdf_mechanism.h"
+#include "models_dir.h"
 
 namespace robodyn {
 namespace {

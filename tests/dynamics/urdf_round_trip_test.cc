@@ -7,6 +7,7 @@
 #include "dynamics_test_util.h"
 #include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/model/urdf_writer.h"
+#include "models_dir.h"
 
 namespace robodyn {
 namespace {

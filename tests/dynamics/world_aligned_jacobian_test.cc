@@ -9,6 +9,7 @@
 #include "dynamics_test_util.h"
 #include "robodyn/dynamics/world_aligned_jacobian.h"
 #include "robodyn/model/urdf_mechanism.h"
+#include "models_dir.h"
 
 namespace robodyn {
 namespace {
@@ -57,7 +58,7 @@ TEST(WorldAlignedJacobian, RandomTreesEveryJointTypeFloatingBase) {
 }
 
 TEST(WorldAlignedJacobian, AtlasFootAndColumnsOffThePathAreZero) {
-  const Mechanism atlas = mechanism_from_urdf(ROBODYN_MODELS_DIR "/atlas/atlas.urdf", {.floating = true});
+  const Mechanism atlas = mechanism_from_urdf(std::string(ROBODYN_MODELS_DIR) + "/atlas/atlas.urdf", {.floating = true});
   check_mechanism(atlas, 7);
   MechanismState<double> state(atlas);
   std::mt19937 rng(8);

@@ -5,7 +5,6 @@ file(GLOB ROBODYN_LCM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test
 add_executable(robodyn_lcm_tests ${ROBODYN_LCM_TESTS})
 target_link_libraries(robodyn_lcm_tests PRIVATE robodyn_test_support robodyn_lcm robodyn_sim robodyn_scenarios GTest::gtest
                                                 GTest::gtest_main)
-target_compile_definitions(robodyn_lcm_tests PRIVATE ROBODYN_MODELS_DIR="${ROBODYN_MODELS_DIR}")
 gtest_discover_tests(robodyn_lcm_tests TEST_PREFIX "lcm." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 if(TARGET robodyn)

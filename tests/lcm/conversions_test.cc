@@ -13,12 +13,13 @@
 #include "robodyn/lcm/lcm.h"
 #include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/sim/standing.h"
+#include "models_dir.h"
 
 namespace robodyn::lcm {
 namespace {
 
 const Mechanism& atlas() {
-  static const Mechanism m = mechanism_from_urdf(ROBODYN_MODELS_DIR "/atlas/atlas.urdf", {.floating = true});
+  static const Mechanism m = mechanism_from_urdf(std::string(ROBODYN_MODELS_DIR) + "/atlas/atlas.urdf", {.floating = true});
   return m;
 }
 

@@ -19,12 +19,13 @@
 #include "robodyn/sim/effort_limits.h"
 #include "robodyn/sim/pd_hold.h"
 #include "robodyn/sim/standing.h"
+#include "models_dir.h"
 
 namespace robodyn::lcm {
 namespace {
 
 struct Scene : scenarios::AtlasScene {
-  Scene() : scenarios::AtlasScene(ROBODYN_MODELS_DIR "/atlas/atlas.urdf") {}
+  Scene() : scenarios::AtlasScene(std::string(ROBODYN_MODELS_DIR) + "/atlas/atlas.urdf") {}
   const Mechanism& m = mechanism;
 };
 

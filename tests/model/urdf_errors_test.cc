@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "robodyn/model/urdf_parser.h"
+#include "models_dir.h"
 
 namespace robodyn {
 namespace {

@@ -12,6 +12,7 @@
 
 #include "../fuzz/urdf_document_invariants.h"
 #include "robodyn/model/urdf_parser.h"
+#include "models_dir.h"
 
 namespace robodyn {
 namespace {

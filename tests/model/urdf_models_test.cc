@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "robodyn/model/urdf_parser.h"
+#include "models_dir.h"
 
 namespace robodyn {
 namespace {

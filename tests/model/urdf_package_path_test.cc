@@ -11,6 +11,7 @@
 
 #include "robodyn/model/package_path.h"
 #include "robodyn/model/urdf_parser.h"
+#include "models_dir.h"
 
 namespace robodyn {
 namespace {

@@ -12,11 +12,12 @@
 
 #include "peers/mujoco_peer.h"
 #include "urdf_facts.h"
+#include "models_dir.h"
 
 namespace robodyn::peers {
 namespace {
 
-const std::string kAcrobot = ROBODYN_MODELS_DIR "/rbd_test_urdf/Acrobot.urdf";
+const std::string kAcrobot = std::string(ROBODYN_MODELS_DIR) + "/rbd_test_urdf/Acrobot.urdf";
 
 struct DoublePendulum {
   double m1, m2, lc1, lc2, l1, I1, I2;

@@ -13,11 +13,12 @@
 #include "peers/mujoco_peer.h"
 #include "robodyn/common/error.h"
 #include "urdf_facts.h"
+#include "models_dir.h"
 
 namespace robodyn::peers {
 namespace {
 
-const std::string kAtlas = ROBODYN_MODELS_DIR "/atlas/atlas.urdf";
+const std::string kAtlas = std::string(ROBODYN_MODELS_DIR) + "/atlas/atlas.urdf";
 constexpr double kG = 9.81;
 
 // A state in robodyn's conventions as the benchmarks draw it: random unit quaternion,

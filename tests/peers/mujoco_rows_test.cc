@@ -7,6 +7,7 @@
 
 #include <vector>
 
+#include "models_dir.h"
 #include "atlas_states.h"
 #include "peers/mujoco_peer.h"
 #include "robodyn/dynamics/world_aligned_jacobian.h"

@@ -7,6 +7,7 @@
 // conversion, a wrong row or a wrong robodyn algorithm all show here.
 #include <gtest/gtest.h>
 
+#include "models_dir.h"
 #include "atlas_states.h"
 #include "peers/pinocchio_peer.h"
 #include "robodyn/dynamics/dynamics.h"

@@ -12,6 +12,7 @@
 #include "robodyn/scalars/interval_dynamics.h"
 #include "robodyn/sim/standing.h"
 #include "robodyn/spatial/rotation.h"
+#include "models_dir.h"
 
 namespace robodyn {
 namespace {

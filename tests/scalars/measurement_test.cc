@@ -8,6 +8,7 @@
 
 #include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/scalars/measurement_dynamics.h"
+#include "models_dir.h"
 
 namespace robodyn {
 namespace {

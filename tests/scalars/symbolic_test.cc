@@ -5,6 +5,7 @@
 #if ROBODYN_HAVE_GINAC
 #include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/scalars/symbolic_dynamics.h"
+#include "models_dir.h"
 #endif
 
 namespace robodyn {

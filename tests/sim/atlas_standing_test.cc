@@ -7,6 +7,7 @@
 #include "robodyn/dynamics/momentum.h"
 #include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/sim/sim.h"
+#include "models_dir.h"
 
 namespace robodyn {
 namespace {

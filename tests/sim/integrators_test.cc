@@ -12,6 +12,7 @@
 #include "robodyn/model/random_mechanism.h"
 #include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/sim/sim.h"
+#include "models_dir.h"
 
 namespace robodyn {
 namespace {

@@ -12,6 +12,7 @@
 #include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/sim/sim.h"
 #include "robodyn/sim/strandbeest.h"
+#include "models_dir.h"
 
 namespace robodyn {
 namespace {

@@ -8,6 +8,7 @@
 #include "allocation_counter.h"
 #include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/sim/sim.h"
+#include "models_dir.h"
 
 namespace robodyn {
 namespace {

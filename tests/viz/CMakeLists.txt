@@ -7,9 +7,10 @@ target_compile_definitions(robodyn_viz_server_tests PRIVATE ROBODYN_VIZ_EXPECT_W
 
 # Real browser: node's test runner drives Debian's Chromium with playwright-core (installed by
 # the viz module's npm ci) against browser_fixture, a scripted scene server.
-add_executable(robodyn_viz_browser_fixture browser_fixture.cc)
+add_executable(robodyn_viz_browser_fixture browser_fixture.cc ../support/models_dir.cc)
 target_link_libraries(robodyn_viz_browser_fixture PRIVATE robodyn_viz)
-target_compile_definitions(robodyn_viz_browser_fixture PRIVATE ROBODYN_MODELS_DIR="${ROBODYN_MODELS_DIR}")
+target_include_directories(robodyn_viz_browser_fixture PRIVATE ../support)
+target_compile_definitions(robodyn_viz_browser_fixture PRIVATE ROBODYN_MODELS_DIR_PATH="${ROBODYN_MODELS_DIR}")
 find_program(ROBODYN_CHROMIUM NAMES chromium chromium-browser)
 if(ROBODYN_VIZ_HAVE_WEB AND ROBODYN_CHROMIUM)
   add_test(NAME viz.browser

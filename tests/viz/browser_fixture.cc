@@ -11,6 +11,7 @@
 #include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/viz/mechanism_visualizer.h"
 #include "robodyn/viz/visualizer.h"
+#include "models_dir.h"
 
 namespace viz = robodyn::viz;
 using namespace std::chrono_literals;

@@ -11,6 +11,7 @@
 #include "robodyn/viz/commands.h"
 #include "robodyn/viz/mechanism_visualizer.h"
 #include "test_client.h"
+#include "models_dir.h"
 
 namespace viz = robodyn::viz;
 using viz::Value;

@@ -17,6 +17,7 @@
 #include "robodyn/viz/scene_tree.h"
 #include "robodyn/viz/static_html.h"
 #include "robodyn/viz/web_assets.h"
+#include "models_dir.h"
 
 namespace viz = robodyn::viz;
 using viz::Value;
