@@ -22,6 +22,9 @@ option(ROBODYN_BUILD_TESTS "Build the tests" ON)
 option(ROBODYN_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(ROBODYN_BUILD_EXAMPLES "Build the examples" ON)
 option(ROBODYN_BUILD_PYTHON "Build the Python package (needs pybind11-dev, python3-dev, numpy)" ON)
+# Without it, a missing oracle or peer (MuJoCo, Ipopt, Chromium, Jupyter) fails the
+# `oracles.present` test instead of silently dropping the tests that use it. CI never sets it.
+option(ROBODYN_ALLOW_MISSING_ORACLES "Build and pass the tests without the oracles that are missing" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -46,6 +49,9 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
+include(GNUInstallDirs)
+include(cmake/robodyn_modules.cmake)
+robodyn_read_module_list(${CMAKE_CURRENT_SOURCE_DIR}/src/robodyn/modules.txt)
 include(cmake/robodyn.cmake)
 
 # Where the models shipped with the project live (tests and examples use it).
@@ -55,9 +61,7 @@ add_subdirectory(src/robodyn)
 add_subdirectory(apps)
 
 # Peer libraries (MuJoCo, ...) wrapped for cross-checks in tests and side-by-side benchmarks.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/peers/CMakeLists.txt)
-  add_subdirectory(peers)
-endif()
+add_subdirectory(peers)
 
 if(ROBODYN_BUILD_TESTS)
   enable_testing()
@@ -75,6 +79,16 @@ endif()
 
 # Python bindings (issue 9): built only when pybind11, Python and numpy are found (python/
 # checks); nothing in the C++ build depends on them.
-if(ROBODYN_BUILD_PYTHON AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt)
+if(ROBODYN_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
+
+if(ROBODYN_BUILD_TESTS)
+  get_property(_missing GLOBAL PROPERTY ROBODYN_MISSING_ORACLES)
+  add_test(NAME oracles.present COMMAND ${CMAKE_COMMAND} "-DMISSING=${_missing}"
+           -DALLOWED=${ROBODYN_ALLOW_MISSING_ORACLES} -P ${PROJECT_SOURCE_DIR}/cmake/check_oracles.cmake)
+endif()
+
+# cmake --install: libraries, headers, the CLI, models, the CMake package, pkg-config, and
+# the Debian package through CPack (docs/install.md).
+include(cmake/robodyn_install.cmake)

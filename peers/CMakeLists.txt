@@ -32,7 +32,7 @@ endif()
 find_package(mujoco QUIET GLOBAL)
 find_package(tinyxml2 QUIET GLOBAL)
 if(NOT mujoco_FOUND OR NOT tinyxml2_FOUND)
-  message(STATUS "MuJoCo or tinyxml2 not found: robodyn_mujoco_peer is not built")
+  robodyn_missing_oracle("MuJoCo" "libmujoco-dev and the OpenGL development files its CMake package needs")
   return()
 endif()
 

@@ -9,10 +9,9 @@ set_source_files_properties(support/models_dir.cc PROPERTIES
 target_include_directories(robodyn_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support
                                                        ${PROJECT_SOURCE_DIR}/src)
 
-foreach(module IN ITEMS common spatial model dynamics contact sim qp viz control lcm scenarios scalars apps peers)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
+# A test folder per module (src/robodyn/modules.txt), then the command line, the peers and installing.
+foreach(folder IN LISTS ROBODYN_MODULES ITEMS apps peers install)
+  add_subdirectory(${folder})
 endforeach()
 
 # Layering (docs/design.md#layers): no module includes a header of a higher layer.

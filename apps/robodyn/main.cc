@@ -11,6 +11,7 @@
 #include "apps/robodyn/command_registry.h"
 #include "apps/robodyn/exit_codes.h"
 #include "apps/robodyn/option_validators.h"
+#include "robodyn/version.h"
 #include "robodyn/common/error.h"
 #include "robodyn/common/interrupt.h"
 
@@ -35,7 +36,7 @@ int main(int argc, char** argv) {
   using namespace robodyn::cli;
   CLI::App app{"robodyn: rigid-body dynamics, simulation, viewing and QP control"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "robodyn 0.1.0");
+  app.set_version_flag("--version", "robodyn " ROBODYN_VERSION_STRING);
   auto& commands = registered_commands();
   std::sort(commands.begin(), commands.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
   for (auto& command : commands) command.setup(app);

@@ -10,6 +10,25 @@ from ._robodyn import *  # noqa: F401,F403
 from ._robodyn import Visualizer
 from . import qp  # noqa: F401
 
+
+
+def models_dir():
+    """The folder of the models shipped with robodyn (atlas/atlas.urdf, ...): $ROBODYN_MODELS_DIR
+    if set, else the copy inside the installed package (pip), else the install tree's
+    share/robodyn/models (the .deb, `cmake --install`), else the source checkout's models/."""
+    import os
+    import pathlib
+    here = pathlib.Path(__file__).resolve().parent
+    candidates = [os.environ.get("ROBODYN_MODELS_DIR"), here / "models",
+                  here.parents[3] / "share" / "robodyn" / "models" if len(here.parents) > 3 else None,
+                  here.parents[2] / "models" if len(here.parents) > 2 else None]
+    for candidate in candidates:
+        if candidate and (pathlib.Path(candidate) / "atlas" / "atlas.urdf").is_file():
+            return str(candidate)
+    raise FileNotFoundError("robodyn: cannot find the shipped models (tried %s); set ROBODYN_MODELS_DIR"
+                            % ", ".join(str(c) for c in candidates if c))
+
+
 __all__ = [name for name in dir() if not name.startswith("_")]
 
 

@@ -27,4 +27,6 @@ file(GLOB ROBODYN_LCM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc
 robodyn_module(lcm SOURCES ${ROBODYN_LCM_SOURCES} DEPS common spatial model dynamics
                PUBLIC_LIBS ${ROBODYN_LCM_LIBRARY})
 add_dependencies(robodyn_lcm robodyn_lcm_types)
-target_include_directories(robodyn_lcm PUBLIC ${LCM_GEN_DIR} ${ROBODYN_LCM_INCLUDE})
+target_include_directories(robodyn_lcm PUBLIC $<BUILD_INTERFACE:${LCM_GEN_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/robodyn/lcm/generated> ${ROBODYN_LCM_INCLUDE})
+install(DIRECTORY ${LCM_GEN_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/robodyn/lcm/generated COMPONENT dev)

@@ -14,7 +14,7 @@ struct Transform {
   Mat3<T> R = Mat3<T>::Identity();  ///< rotation of B's axes in A
   Vec3<T> p = Vec3<T>::Zero();      ///< position of B's origin in A [m]
   [[no_unique_address]] FrameTag from;  ///< B: coordinates this maps from
-  [[no_unique_address]] FrameTag to;    ///< A: coordinates this maps to
+  [[no_unique_address]] SecondFrameTag to;  ///< A: coordinates this maps to
 
   Transform() = default;
   Transform(const Mat3<T>& rotation, const Vec3<T>& translation) : R(rotation), p(translation) {}

@@ -49,15 +49,10 @@ add_custom_target(robodyn_viz_web DEPENDS ${VIZ_BUNDLE})
 set(ROBODYN_VIZ_WEB_DIR ${VIZ_WEB_BIN} CACHE INTERNAL "Build folder of the viz web client (node_modules, bundle)")
 
 file(GLOB ROBODYN_VIZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-# The robot-facing part (MechanismVisualizer) needs model and dynamics (docs/design.md#layers allows it);
-# the scene server itself needs only common.
-set(ROBODYN_VIZ_DEPS common)
-if(TARGET robodyn_dynamics AND TARGET robodyn_model)
-  list(APPEND ROBODYN_VIZ_DEPS spatial model dynamics)
-else()
-  list(FILTER ROBODYN_VIZ_SOURCES EXCLUDE REGEX "mechanism_visualizer\\.cc$")
-endif()
-robodyn_module(viz SOURCES ${ROBODYN_VIZ_SOURCES} DEPS ${ROBODYN_VIZ_DEPS} PUBLIC_LIBS Boost::headers Threads::Threads)
+# The scene server needs only common; the robot-facing part (MechanismVisualizer) needs model
+# and dynamics.
+robodyn_module(viz SOURCES ${ROBODYN_VIZ_SOURCES} DEPS common spatial model dynamics
+               PUBLIC_LIBS Boost::headers Threads::Threads)
 target_compile_definitions(robodyn_viz PRIVATE MSGPACK_NO_BOOST
                            "ROBODYN_VIZ_BUNDLE_FILE=\"${VIZ_BUNDLE}\"" "ROBODYN_VIZ_PAGE_FILE=\"${VIZ_WEB_SRC}/index.html\"")
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/web_assets.cc PROPERTIES

@@ -1,0 +1,21 @@
+# Reads src/robodyn/modules.txt (the one list of modules and their layers) into
+#   ROBODYN_MODULES               the modules, lowest layer first
+#   ROBODYN_MODULE_USES_<module>  the modules <module> may include and link
+function(robodyn_read_module_list FILE)
+  file(STRINGS ${FILE} _lines REGEX "^[a-z_]+:")
+  set(_modules)
+  foreach(line IN LISTS _lines)
+    string(REGEX MATCH "^([a-z_]+):(.*)$" _ ${line})
+    set(_module ${CMAKE_MATCH_1})
+    string(STRIP "${CMAKE_MATCH_2}" _uses)
+    separate_arguments(_uses UNIX_COMMAND "${_uses}")
+    foreach(dep IN LISTS _uses)
+      if(NOT dep IN_LIST _modules)
+        message(FATAL_ERROR "${FILE}: module '${_module}' uses '${dep}', which is not listed above it")
+      endif()
+    endforeach()
+    list(APPEND _modules ${_module})
+    set(ROBODYN_MODULE_USES_${_module} ${_uses} PARENT_SCOPE)
+  endforeach()
+  set(ROBODYN_MODULES ${_modules} PARENT_SCOPE)
+endfunction()
