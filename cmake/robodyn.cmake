@@ -27,6 +27,7 @@ function(robodyn_module NAME)
     target_link_libraries(robodyn_${NAME} ${_scope} robodyn_${dep})
   endforeach()
   target_link_libraries(robodyn_${NAME} ${_scope} Eigen3::Eigen ${ARG_PUBLIC_LIBS})
+  target_compile_features(robodyn_${NAME} ${_scope} cxx_std_20)  # consumers need C++20 too
   if(ARG_PRIVATE_LIBS AND ARG_SOURCES)
     target_link_libraries(robodyn_${NAME} PRIVATE ${ARG_PRIVATE_LIBS})
   endif()

@@ -71,6 +71,9 @@ if(ROBODYN_BUILD_TESTS)
             ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(python.pytest PROPERTIES TIMEOUT 300)
+  # pip install into a fresh virtual environment (tests/install/pip_test.sh, docs/install.md).
+  add_test(NAME install.pip COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/pip_test.sh ${PROJECT_SOURCE_DIR})
+  set_tests_properties(install.pip PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE)
   # The notebooks, executed by Debian's nbconvert into the build tree (sources stay clean).
   find_program(ROBODYN_JUPYTER jupyter)
   if(NOT ROBODYN_JUPYTER)

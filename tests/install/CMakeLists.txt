@@ -5,9 +5,5 @@ add_test(NAME install.cmake_package
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 add_test(NAME install.deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deb_test.sh ${PROJECT_BINARY_DIR})
 add_test(NAME install.makefiles COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/makefiles_test.sh ${PROJECT_SOURCE_DIR})
-set(_install_tests install.cmake_package install.deb install.makefiles)
-if(TARGET robodyn_python)
-  add_test(NAME install.pip COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pip_test.sh ${PROJECT_SOURCE_DIR})
-  list(APPEND _install_tests install.pip)
-endif()
-set_tests_properties(${_install_tests} PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE)
+set_tests_properties(install.cmake_package install.deb install.makefiles PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE)
+# install.pip is defined in python/CMakeLists.txt, with the Python target it needs.

@@ -22,7 +22,7 @@ std::string check_finite_number(const std::string& text) {
   char* end = nullptr;
   const double x = std::strtod(text.c_str(), &end);
   if (end == text.c_str() || *end != '\0') return "";  // not a number at all: other checks decide
-  if (!std::isfinite(x) || errno == ERANGE && std::abs(x) > 1.0)
+  if (!std::isfinite(x) || (errno == ERANGE && std::abs(x) > 1.0))
     return "'" + text + "' is not a finite number";
   return "";
 }

@@ -20,3 +20,5 @@
 #include "robodyn/model/mechanism.h"
 #include "robodyn/model/mechanism_builder.h"
 #include "robodyn/model/mechanism_editing.h"
+#include "robodyn/model/urdf_mechanism.h"
+#include "robodyn/model/urdf_writer.h"

@@ -19,6 +19,8 @@ set(VIZ_BUNDLE ${VIZ_WEB_BIN}/main.min.js)
 file(GLOB VIZ_WEB_SOURCES CONFIGURE_DEPENDS ${VIZ_WEB_SRC}/src/*.js)
 
 if(ROBODYN_VIZ_WEB AND ROBODYN_NPM AND ROBODYN_NODE)
+  # The folder must exist before the first command runs in it (Ninja makes it, Make does not).
+  file(MAKE_DIRECTORY ${VIZ_WEB_BIN})
   add_custom_command(
     OUTPUT ${VIZ_WEB_BIN}/npm-ci.stamp
     COMMAND ${CMAKE_COMMAND} -E make_directory ${VIZ_WEB_BIN}
