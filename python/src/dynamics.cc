@@ -11,6 +11,7 @@
 
 #include "bindings.h"
 #include "robodyn/dynamics/forward_dynamics_derivatives.h"
+#include "robodyn/dynamics/frames.h"
 #include "robodyn/dynamics/inverse_dynamics_derivatives.h"
 #include "robodyn/dynamics/loop_constraints.h"
 #include "robodyn/model/joint_kinematics.h"
@@ -68,13 +69,20 @@ py::object result_view(py::object& slot, double* p, py::ssize_t rows, py::ssize_
   return slot;
 }
 
-BodyId body_arg(const py::handle& b, const Mechanism& m) {
-  if (py::isinstance<py::str>(b)) return m.find_body(b.cast<std::string>());
+// A body or frame argument: an int is a body id (== its frame id); a str names a body or a
+// frame kept in the Mechanism (merged fixed-joint links, user frames).
+FrameId frame_arg(const py::handle& b, const Mechanism& m) {
+  if (py::isinstance<py::str>(b)) return find_frame_or_body(m, b.cast<std::string>());
   const int id = b.cast<int>();
   if (id < 0 || id >= m.num_bodies())
     throw Error("body id " + std::to_string(id) + " out of range; expected 0.." + std::to_string(m.num_bodies() - 1));
   return id;
 }
+
+// The body a body-or-frame argument moves with: twists and their Jacobians are the body's.
+BodyId body_arg(const py::handle& b, const Mechanism& m) { return m.frame(frame_arg(b, m)).body; }
+
+FrameCoordinates coordinates_arg(const std::string& name) { return parse_frame_coordinates(name); }
 
 // q from Python: the right size, finite, and unit quaternions (a zero quaternion would make
 // every rotation NaN without an error).
@@ -178,10 +186,10 @@ void init_dynamics(py::module_& m) {
         std::mt19937 rng(seed);
         set_random_state(s.get(), rng);
       }, py::arg("seed"), "A random state (random configuration, v uniform in [0, 1)) from a seeded mt19937.")
-      .def("transform_to_world", [](State& s, const py::handle& b) { return s.get().X_WB(body_arg(b, *s.data->mechanism)); },
-           py::arg("body"), "World pose X_WB of a body (id or name).")
+      .def("transform_to_world", [](State& s, const py::handle& b) { return frame_pose(s.get(), frame_arg(b, *s.data->mechanism)); },
+           py::arg("body"), "World pose X_WF of a body (id or name) or a frame (name).")
       .def("twist", [](State& s, const py::handle& b) { return vec6(s.get().V_WB(body_arg(b, *s.data->mechanism))); },
-           py::arg("body"), "Twist of a body w.r.t. the world, world coordinates [angular; linear].");
+           py::arg("body"), "Twist of a body or frame w.r.t. the world, world coordinates about the origin [angular; linear].");
 
   py::class_<Result>(m, "DynamicsResult",
                      "Outputs and workspace of the dynamics algorithms; its arrays are writable views of the C++ memory.")
@@ -290,22 +298,43 @@ void init_dynamics(py::module_& m) {
   m.def("point_jacobian", [](State& s, const py::handle& body, const Vec3<double>& p_B, const py::object& out) {
     auto& st = s.get();
     Eigen::Matrix<double, 3, Eigen::Dynamic> Jp(3, st.nv());
-    point_jacobian(st, body_arg(body, st.mechanism()), p_B, Jp);
+    frame_point_jacobian(st, frame_arg(body, st.mechanism()), p_B, Jp);
     return write_out(out, Jp, false, "point_jacobian");
   }, py::arg("state"), py::arg("body"), py::arg("p_B"), py::arg("out") = py::none(),
-  "Jp (3 x nv): world velocity of the point p_B fixed to body.");
+  "Jp (3 x nv): world velocity of the point p_B fixed to body (or to a frame, p in the frame's coordinates).");
   m.def("jacobian_dot_times_v", [](State& s, const py::handle& body, const py::handle& base) {
     auto& st = s.get();
     return vec6(jacobian_dot_times_v(st, body_arg(body, st.mechanism()), body_arg(base, st.mechanism())));
   }, py::arg("state"), py::arg("body"), py::arg("base") = 0);
   m.def("point_jacobian_dot_times_v", [](State& s, const py::handle& body, const Vec3<double>& p_B) {
     auto& st = s.get();
-    return point_jacobian_dot_times_v(st, body_arg(body, st.mechanism()), p_B);
+    const Frame& f = st.mechanism().frame(frame_arg(body, st.mechanism()));
+    return point_jacobian_dot_times_v(st, f.body, Vec3<double>(f.X_BF.transform_point(p_B)));
   }, py::arg("state"), py::arg("body"), py::arg("p_B"));
   m.def("relative_transform", [](State& s, const py::handle& a, const py::handle& b) {
     auto& st = s.get();
-    return relative_transform(st, body_arg(a, st.mechanism()), body_arg(b, st.mechanism()));
-  }, py::arg("state"), py::arg("A"), py::arg("B"), "X_AB = X_WA^-1 X_WB.");
+    return Transform<double>(frame_pose(st, frame_arg(a, st.mechanism())).inverse() *
+                             frame_pose(st, frame_arg(b, st.mechanism())));
+  }, py::arg("state"), py::arg("A"), py::arg("B"), "X_AB = X_WA^-1 X_WB (bodies or frames).");
+
+  m.def("frame_pose", [](State& s, const py::handle& f) { return frame_pose(s.get(), frame_arg(f, *s.data->mechanism)); },
+        py::arg("state"), py::arg("frame"), "X_WF of a frame or body (name or body id).");
+  m.def("frame_velocity", [](State& s, const py::handle& f, const std::string& c) {
+    auto& st = s.get();
+    return vec6(frame_velocity(st, frame_arg(f, st.mechanism()), coordinates_arg(c)));
+  }, py::arg("state"), py::arg("frame"), py::arg("coordinates") = "world",
+  "Twist [angular; linear] of a frame: coordinates 'world' (about the origin), 'body' (frame axes, "
+  "velocity of its origin) or 'world_aligned' (world axes, velocity of its origin).");
+  m.def("frame_jacobian", [](State& s, const py::handle& f, const std::string& c, const py::object& out) {
+    auto& st = s.get();
+    frame_jacobian(st, frame_arg(f, st.mechanism()), coordinates_arg(c), s.data->J);
+    return write_out(out, s.data->J, false, "frame_jacobian");
+  }, py::arg("state"), py::arg("frame"), py::arg("coordinates") = "world", py::arg("out") = py::none(),
+  "J (6 x nv): J v = frame_velocity(state, frame, coordinates).");
+  m.def("frame_acceleration_bias", [](State& s, const py::handle& f) {
+    auto& st = s.get();
+    return vec6(frame_acceleration_bias(st, frame_arg(f, st.mechanism())));
+  }, py::arg("state"), py::arg("frame"), "d/dt(J v) at vdot = 0 of the 'world_aligned' frame Jacobian.");
 
   // Derivatives: one workspace per call (they are for exploration, not the inner loop).
   m.def("inverse_dynamics_derivatives", [](State& s, const py::handle& vdot, const py::object& wrenches) {

@@ -157,3 +157,39 @@ def test_derivatives_match_finite_differences(acrobot_path):
         minus, fminus = rd.inverse_dynamics(state, vdot), rd.forward_dynamics_aba(state, tau)
         np.testing.assert_allclose(d["dtau_dq"][:, k], (plus - minus) / (2 * h), atol=1e-7)
         np.testing.assert_allclose(f["dvdot_dq"][:, k], (fplus - fminus) / (2 * h), atol=1e-6)
+
+
+def test_frames_of_merged_links(atlas_path):
+    """A merged fixed-joint link is a frame: lookups by name work, J v is its twist in each
+    coordinate, and finite differences of its pose give the world_aligned twist."""
+    mech = rd.Mechanism.from_urdf(atlas_path, floating=True)
+    s = rd.MechanismState(mech)
+    s.set_random(3)
+    name = "head_hokuyo_frame"
+    for c in ("world", "body", "world_aligned"):
+        J = rd.frame_jacobian(s, name, c)
+        assert J.shape == (6, mech.nv)
+        np.testing.assert_allclose(J @ s.v, rd.frame_velocity(s, name, c), atol=1e-12)
+    np.testing.assert_allclose(rd.geometric_jacobian(s, name), rd.frame_jacobian(s, name, "world"))
+    X = rd.frame_pose(s, name)
+    np.testing.assert_allclose(s.transform_to_world(name).p, X.p)
+    # d/dt of the frame origin along q(t) (v constant, q advanced by one small explicit step).
+    eps = 1e-7
+    s2 = rd.MechanismState(mech)
+    q = s.q.copy()
+    qdot = np.zeros(mech.nq)
+    quat = q[:4]
+    w = s.v[:3]
+    qdot[:4] = 0.5 * np.array([-quat[1:] @ w, *(quat[0] * w + np.cross(quat[1:], w))])
+    R = rd.frame_pose(s, "pelvis").R
+    qdot[4:7] = R @ s.v[3:6]
+    qdot[7:] = s.v[6:]
+    qn = q + eps * qdot
+    qn[:4] /= np.linalg.norm(qn[:4])
+    s2.q = qn
+    pdot = (rd.frame_pose(s2, name).p - X.p) / eps
+    np.testing.assert_allclose(rd.frame_velocity(s, name, "world_aligned")[3:], pdot, atol=1e-5)
+    with pytest.raises(rd.Error, match="closest: head_hokuyo_frame"):
+        rd.frame_jacobian(s, "head_hokuyo_fram")
+    with pytest.raises(rd.Error, match="expected world, body or world_aligned"):
+        rd.frame_jacobian(s, name, "local")

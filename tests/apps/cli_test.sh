@@ -48,6 +48,25 @@ echo '{"q": [1e999, 0]}' >"$tmp/inf.json"
 expect_error 'not' "$robodyn" dynamics "$models/rbd_test_urdf/Acrobot.urdf" --state "$tmp/inf.json"
 expect_error 'cannot open' "$robodyn" dynamics "$models/rbd_test_urdf/Acrobot.urdf" --state "$tmp/missing.json"
 expect_error 'missing.urdf' "$robodyn" dynamics "$tmp/missing.urdf" --state "$tmp/s.json"
+
+# dynamics --frames: a merged fixed-joint link of Atlas is a frame with pose, twist and Jacobians
+# (J v = twist in each coordinate); a misspelt name fails listing the frame.
+printf '{"q": [1, 0, 0, 0%s], "v": [%s]}' "$(printf ', 0.1%.0s' {1..33})" "$(printf '0.2, %.0s' {1..35})0.3" >"$tmp/atlas.json"
+fr=$("$robodyn" dynamics "$models/atlas/atlas.urdf" --floating --state "$tmp/atlas.json" --json --frames head_hokuyo_frame pelvis)
+node -e "
+const d = JSON.parse(require('fs').readFileSync(0, 'utf8'));
+const v = Array(35).fill(0.2).concat([0.3]);
+let worst = 0;
+for (const f of ['head_hokuyo_frame', 'pelvis'])
+  for (const c of ['world', 'body', 'world_aligned']) {
+    const J = d.frames[f].jacobian[c], V = d.frames[f].velocity[c];
+    for (let i = 0; i < 6; ++i) worst = Math.max(worst, Math.abs(J[i].reduce((s, x, k) => s + x * v[k], 0) - V[i]));
+  }
+if (worst > 1e-12 || d.frames.head_hokuyo_frame.body !== 'head' || d.frames.pelvis.quaternion_wxyz[0] !== 1) {
+  console.error(worst, JSON.stringify(d.frames).slice(0, 300)); process.exit(1); }
+" <<<"$fr" || fail "dynamics --frames"
+expect_error "unknown frame or body 'head_hokuyo_fram'; closest: head_hokuyo_frame" "$robodyn" dynamics \
+  "$models/atlas/atlas.urdf" --floating --state "$tmp/atlas.json" --frames head_hokuyo_fram
 printf '<robot name="x">\n<link name="a"/>\n<joint name="j" type="wobbly"><parent link="a"/><child link="b"/></joint>\n</robot>\n' >"$tmp/bad.urdf"
 expect_error 'bad.urdf:3' "$robodyn" info "$tmp/bad.urdf"
 # convert: merged Atlas written and read back has the same coordinates.

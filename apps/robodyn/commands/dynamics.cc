@@ -3,7 +3,9 @@
 // robodyn's conventions (missing v, vdot, tau are zeros; missing q is the zero configuration).
 // With loop joints, v̇(τ) is the constrained forward dynamics (Baumgarte-stabilized unless
 // --no-baumgarte) and the output adds λ and the constraint residual K v̇ + k; --close-loops
-// projects q onto the loop constraints first.
+// projects q onto the loop constraints first. --frames NAME… adds, per frame (a body or a
+// kept frame such as a merged fixed-joint link), its pose, its twist and its Jacobian in the
+// three coordinates of robodyn/dynamics/frames.h.
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -12,6 +14,7 @@
 #include "apps/robodyn/command_registry.h"
 #include "robodyn/common/error.h"
 #include "robodyn/dynamics/dynamics.h"
+#include "robodyn/dynamics/frames.h"
 #include "robodyn/dynamics/loop_constraints.h"
 #include "robodyn/model/joint_kinematics.h"
 #include "robodyn/model/urdf_mechanism.h"
@@ -24,6 +27,7 @@ using json = nlohmann::json;
 
 struct DynamicsOptions {
   std::string urdf, state_file;
+  std::vector<std::string> frames;
   bool floating = false, json = false, close_loops = false, no_baumgarte = false;
 };
 
@@ -38,6 +42,37 @@ json matrix_json(const MatX<double>& M) {
 }
 
 json vector_json(const VecX<double>& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+// {name: {body, position, quaternion_wxyz, velocity: {world, body, world_aligned}, jacobian: {…}}}
+json frames_json(MechanismState<double>& state, const std::vector<std::string>& names) {
+  const Mechanism& m = state.mechanism();
+  json out = json::object();
+  Mat6X<double> J(6, m.nv());
+  for (const std::string& name : names) {
+    const FrameId f = find_frame_or_body(m, name);
+    const Transform<double> X = frame_pose(state, f);
+    json frame = {{"body", m.body(m.frame(f).body).name},
+                  {"position", vector_json(X.p)},
+                  {"quaternion_wxyz", vector_json(rotation_to_quaternion(X.R))}};
+    for (FrameCoordinates c : {FrameCoordinates::world, FrameCoordinates::body, FrameCoordinates::world_aligned}) {
+      frame["velocity"][frame_coordinates_name(c)] = vector_json(frame_velocity(state, f, c).vector());
+      frame_jacobian(state, f, c, J);
+      frame["jacobian"][frame_coordinates_name(c)] = matrix_json(J);
+    }
+    out[name] = frame;
+  }
+  return out;
+}
+
+void print_frames(const json& frames) {
+  for (const auto& [name, f] : frames.items()) {
+    std::cout << "frame " << name << " (on " << f["body"].get<std::string>() << "): position";
+    for (double x : f["position"]) std::cout << " " << x;
+    std::cout << " m, velocity [w; v] at its origin, world axes";
+    for (double x : f["velocity"]["world_aligned"]) std::cout << " " << x;
+    std::cout << "\n";
+  }
+}
 
 void run_dynamics(const DynamicsOptions& o) {
   const Mechanism m = mechanism_from_urdf(o.urdf, {.floating = o.floating});
@@ -83,6 +118,7 @@ void run_dynamics(const DynamicsOptions& o) {
   Mat6X<double> A_G;
   centroidal_momentum_matrix(state, A_G);
   const Vec3<double> com = center_of_mass(state);
+  const json frames = o.frames.empty() ? json(nullptr) : frames_json(state, o.frames);
   // Huge but finite inputs can overflow to inf and NaN inside the algorithms: say so rather
   // than print NaN.
   const std::pair<const char*, bool> finite[] = {
@@ -104,6 +140,7 @@ void run_dynamics(const DynamicsOptions& o) {
               {"center_of_mass", {com.x(), com.y(), com.z()}},
               {"centroidal_momentum_matrix", matrix_json(A_G)},
               {"loop_constraints", loops}};
+  if (!frames.is_null()) out["frames"] = frames;
   if (o.json) {
     std::cout << out.dump(2) << "\n";
     return;
@@ -125,6 +162,7 @@ void run_dynamics(const DynamicsOptions& o) {
     for (size_t r = 0; r < loops["lambda"].size(); ++r)
       std::cout << std::setw(32) << loops["lambda_names"][r].get<std::string>() << loops["lambda"][r].get<double>() << "\n";
   }
+  if (!frames.is_null()) print_frames(frames);
   std::cout << "(--json prints the full mass matrix and centroidal momentum matrix)\n";
 }
 
@@ -137,6 +175,7 @@ void setup_dynamics(CLI::App& app) {
   cmd->add_flag("--close-loops", o.close_loops, "Project q onto the loop constraints first");
   cmd->add_flag("--no-baumgarte", o.no_baumgarte, "Constrained dynamics without Baumgarte stabilization");
   cmd->add_flag("--json", o.json, "Print one JSON document");
+  cmd->add_option("--frames", o.frames, "Bodies or frames (merged links) whose pose, twist and Jacobians to print");
   cmd->callback([] { run_dynamics(o); });
 }
 

@@ -5,6 +5,8 @@
 // Kinematics:  state.X_WB(b), state.V_WB(b), state.S_W(), relative_transform,
 //              geometric_jacobian, transform_jacobian, point_jacobian,
 //              jacobian_dot_times_v, point_jacobian_dot_times_v.
+// Frames:      frame_pose, frame_velocity, frame_jacobian, frame_point_jacobian,
+//              frame_acceleration_bias in world / body / world_aligned coordinates (frames.h).
 // Dynamics:    mass_matrix (CRBA), inverse_dynamics / dynamics_bias (RNEA),
 //              mass_matrix_and_bias, forward_dynamics_cholesky (tree LᵀDL),
 //              forward_dynamics_aba (articulated body).
@@ -18,6 +20,7 @@
 #include "robodyn/dynamics/forward_dynamics.h"
 #include "robodyn/dynamics/forward_dynamics_derivatives.h"
 #include "robodyn/dynamics/forward_dynamics_jacobian_autodiff.h"
+#include "robodyn/dynamics/frames.h"
 #include "robodyn/dynamics/inverse_dynamics.h"
 #include "robodyn/dynamics/inverse_dynamics_derivatives.h"
 #include "robodyn/dynamics/jacobian.h"
