@@ -79,6 +79,7 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # the CLI's and the Python module's shared libraries
 # What a consumer of the headers and static libraries needs besides (their -dev packages).
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-    "libeigen3-dev, libtinyxml2-dev, nlohmann-json3-dev, libboost-dev, liblcm-dev, python3-numpy")
+    "liblcm1, libeigen3-dev, libtinyxml2-dev, nlohmann-json3-dev, libboost-dev, liblcm-dev, python3-numpy")
+# (liblcm1 by name: it is loaded with dlopen, so dpkg-shlibdeps cannot see it.)
 set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
 include(CPack)

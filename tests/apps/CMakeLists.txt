@@ -12,3 +12,8 @@ set_tests_properties(cli.hardening PROPERTIES TIMEOUT 180)
 add_test(NAME cli.info_large_chain_skips_timings
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_large_chain_test.sh $<TARGET_FILE:robodyn>)
 set_tests_properties(cli.info_large_chain_skips_timings PROPERTIES TIMEOUT 120)
+
+# The CLI does not load liblcm/GLib at start-up; `robodyn dynamics` stays within its memory budget.
+add_test(NAME cli.footprint
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/footprint_test.sh $<TARGET_FILE:robodyn> ${ROBODYN_MODELS_DIR})
+set_tests_properties(cli.footprint PROPERTIES TIMEOUT 60)

@@ -1,11 +1,11 @@
 # Module lcm: bot_core messages (generated at build time by lcm-gen from types/*.lcm into the
 # build tree), conversions to and from MechanismState, a transport that needs an explicit
 # URL, and the simulator-side link and the controller node of the lock-step protocol.
-# liblcm is linked as -llcm: lcm.pc requires glib-2.0, which liblcm-dev does not pull in,
-# and the headers do not need it.
+# liblcm is not linked: lcm_library.cc loads it on first use, so the many programs that link
+# this module without talking LCM do not load it and GLib at start-up.
 find_program(ROBODYN_LCM_GEN lcm-gen REQUIRED)
 find_path(ROBODYN_LCM_INCLUDE lcm/lcm.h REQUIRED)
-find_library(ROBODYN_LCM_LIBRARY lcm REQUIRED)
+find_library(ROBODYN_LCM_LIBRARY lcm REQUIRED)  # present at build time; loaded at run time
 
 file(GLOB LCM_TYPE_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/types/*.lcm)
 set(LCM_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -24,8 +24,9 @@ add_custom_command(
 add_custom_target(robodyn_lcm_types DEPENDS ${LCM_GEN_HEADERS})
 
 file(GLOB ROBODYN_LCM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+# liblcm itself is loaded on first use (lcm_library.h), so nothing links it at start-up.
 robodyn_module(lcm SOURCES ${ROBODYN_LCM_SOURCES} DEPS common spatial model dynamics
-               PUBLIC_LIBS ${ROBODYN_LCM_LIBRARY})
+               PUBLIC_LIBS ${CMAKE_DL_LIBS})
 add_dependencies(robodyn_lcm robodyn_lcm_types)
 target_include_directories(robodyn_lcm PUBLIC $<BUILD_INTERFACE:${LCM_GEN_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/robodyn/lcm/generated> ${ROBODYN_LCM_INCLUDE})
