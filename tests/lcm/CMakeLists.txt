@@ -7,19 +7,17 @@ target_link_libraries(robodyn_lcm_tests PRIVATE robodyn_test_support robodyn_lcm
                                                 GTest::gtest_main)
 gtest_discover_tests(robodyn_lcm_tests TEST_PREFIX "lcm." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
-if(TARGET robodyn)
-  add_test(NAME lcm.two_processes_udpm_in_namespace
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/two_process_test.sh $<TARGET_FILE:robodyn> ${ROBODYN_MODELS_DIR})
-  set_tests_properties(lcm.two_processes_udpm_in_namespace PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
-  # Real time: on-time and late controllers, a killed one, a hung one replaced by hand, a dead simulator.
-  add_test(NAME lcm.realtime_faults_udpm_in_namespace
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/realtime_faults_test.sh $<TARGET_FILE:robodyn> ${ROBODYN_MODELS_DIR})
-  set_tests_properties(lcm.realtime_faults_udpm_in_namespace PROPERTIES TIMEOUT 240 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
-  # The soak, short (20 s; the 10-minute one is robodyn-lcm-bench).
-  add_test(NAME lcm.soak_20s_udpm_in_namespace
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak_test.sh $<TARGET_FILE:robodyn> ${ROBODYN_MODELS_DIR})
-  set_tests_properties(lcm.soak_20s_udpm_in_namespace PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
-  add_test(NAME lcm.cli_balance_in_process
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/balance_cli_test.sh $<TARGET_FILE:robodyn> ${ROBODYN_MODELS_DIR})
-  set_tests_properties(lcm.cli_balance_in_process PROPERTIES TIMEOUT 120)
-endif()
+add_test(NAME lcm.two_processes_udpm_in_namespace
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/two_process_test.sh $<TARGET_FILE:robodyn> ${ROBODYN_MODELS_DIR})
+set_tests_properties(lcm.two_processes_udpm_in_namespace PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+# Real time: on-time and late controllers, a killed one, a hung one replaced by hand, a dead simulator.
+add_test(NAME lcm.realtime_faults_udpm_in_namespace
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/realtime_faults_test.sh $<TARGET_FILE:robodyn> ${ROBODYN_MODELS_DIR})
+set_tests_properties(lcm.realtime_faults_udpm_in_namespace PROPERTIES TIMEOUT 240 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+# The soak, short (20 s; the 10-minute one is robodyn-lcm-bench).
+add_test(NAME lcm.soak_20s_udpm_in_namespace
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak_test.sh $<TARGET_FILE:robodyn> ${ROBODYN_MODELS_DIR})
+set_tests_properties(lcm.soak_20s_udpm_in_namespace PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+add_test(NAME lcm.cli_balance_in_process
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/balance_cli_test.sh $<TARGET_FILE:robodyn> ${ROBODYN_MODELS_DIR})
+set_tests_properties(lcm.cli_balance_in_process PROPERTIES TIMEOUT 120)
