@@ -9,7 +9,7 @@ add_executable(robodyn robodyn/main.cc robodyn/command_registry.cc robodyn/optio
 target_include_directories(robodyn PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(robodyn PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json robodyn_common)
 # Commands link the modules they need; a module that is not built yet is simply absent.
-foreach(module IN ITEMS spatial model dynamics contact sim qp viz control lcm scenarios)
+foreach(module IN ITEMS spatial model mjcf dynamics contact sim qp viz control lcm scenarios)
   if(TARGET robodyn_${module})
     target_link_libraries(robodyn PRIVATE robodyn_${module})
   endif()

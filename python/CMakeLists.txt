@@ -36,7 +36,7 @@ set_target_properties(robodyn_python PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${ROBODYN_PYTHON_PACKAGE}
   CXX_VISIBILITY_PRESET hidden)
 target_link_libraries(robodyn_python PRIVATE robodyn_control robodyn_viz robodyn_sim robodyn_contact
-  robodyn_qp robodyn_dynamics robodyn_model)
+  robodyn_qp robodyn_dynamics robodyn_mjcf robodyn_model)
 # Uncertainty propagation with the Measurement scalar, when the scalars module is built.
 if(TARGET robodyn_scalars)
   target_sources(robodyn_python PRIVATE src/scalars.cc)

@@ -91,6 +91,8 @@ class Mechanism:
                   strict_inertia: bool = True, package_dirs: Sequence[str] = ...,
                   use_package_path_environment: bool = True) -> Mechanism: ...
     @staticmethod
+    def from_file(path: str, *, floating: bool = False, merge_fixed_joints: bool = True) -> Mechanism: ...
+    @staticmethod
     def from_urdf_string(xml: str, source_name: str = "<string>", *, floating: bool = False,
                          merge_fixed_joints: bool = True, strict_inertia: bool = True,
                          package_dirs: Sequence[str] = ..., use_package_path_environment: bool = True,

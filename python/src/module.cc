@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "robodyn/mjcf/model_file.h"
 #include "robodyn/model/urdf_mechanism.h"
 
 namespace robodyn::python {
@@ -225,6 +226,17 @@ void init_model(py::module_& m) {
           "Reads a URDF file. floating: attach the root by a floating joint; merge_fixed_joints; "
           "strict_inertia: invalid inertias are errors (else warnings); package_dirs: searched first "
           "for package://NAME/. Raises UrdfError('FILE:LINE: ...') on bad input.")
+      .def_static(
+          "from_file",
+          [](const std::string& path, bool floating, bool merge) {
+            UrdfMechanismOptions o;
+            o.floating = floating;
+            o.merge_fixed_joints = merge;
+            return std::make_shared<Mechanism>(mechanism_from_file(path, o));
+          },
+          py::arg("path"), py::kw_only(), py::arg("floating") = false, py::arg("merge_fixed_joints") = true,
+          "Reads a model file by its extension: MJCF (.xml, .mjcf) through MuJoCo's compiler (its "
+          "errors are MuJoCo's), anything else as URDF. floating applies to URDF only.")
       .def_static(
           "from_urdf_string",
           [](const std::string& xml, const std::string& source_name, bool floating, bool merge, bool strict,

@@ -193,3 +193,14 @@ def test_frames_of_merged_links(atlas_path):
         rd.frame_jacobian(s, "head_hokuyo_fram")
     with pytest.raises(rd.Error, match="expected world, body or world_aligned"):
         rd.frame_jacobian(s, name, "local")
+
+
+def test_mjcf_by_extension(models):
+    """MJCF files load through MuJoCo's compiler; MuJoCo's errors come through."""
+    mech = rd.Mechanism.from_file(str(models / "mjcf" / "free_tree.xml"))
+    assert (mech.nq, mech.nv) == (15, 13)  # free 7/6, ball 4/3, four one-coordinate joints
+    assert mech.frames[mech.find_frame("hand_tcp")].name == "hand_tcp"
+    urdf = rd.Mechanism.from_file(str(models / "rbd_test_urdf" / "Acrobot.urdf"))
+    assert urdf.nv == 2
+    with pytest.raises(rd.Error, match="MuJoCo cannot compile the model"):
+        rd.Mechanism.from_file(str(models / "mjcf" / "missing.xml"))

@@ -67,6 +67,18 @@ if (worst > 1e-12 || d.frames.head_hokuyo_frame.body !== 'head' || d.frames.pelv
 " <<<"$fr" || fail "dynamics --frames"
 expect_error "unknown frame or body 'head_hokuyo_fram'; closest: head_hokuyo_frame" "$robodyn" dynamics \
   "$models/atlas/atlas.urdf" --floating --state "$tmp/atlas.json" --frames head_hokuyo_fram
+
+# MJCF through MuJoCo's compiler: info picks it by extension; what MuJoCo cannot compile fails
+# with MuJoCo's message on one line.
+mj=$("$robodyn" info "$models/mjcf/free_tree.xml" --json --timing-samples 0)
+[[ $(json_get .nq <<<"$mj") == 15 && $(json_get .nv <<<"$mj") == 13 ]] || fail "MJCF free_tree nq/nv: $(json_get .nq <<<"$mj")"
+[[ $(json_get '.q_names[0]' <<<"$mj") == '"root_qw"' ]] || fail "MJCF free joint q names"
+printf '<mujoco><worldbody><body><joint/><geom type="sphere" size="0.1" mass="0"/></body></worldbody></mujoco>' >"$tmp/massless.xml"
+expect_error "MuJoCo cannot compile the model: Error: mass and inertia of moving bodies must be larger than mjMINVAL" \
+  "$robodyn" info "$tmp/massless.xml"
+expect_error "an MJCF model declares its free joints" "$robodyn" info "$models/mjcf/cartpole.xml" --floating
+echo '{"q": [0.1, 0.2]}' >"$tmp/cp.json"
+"$robodyn" dynamics "$models/mjcf/cartpole.xml" --state "$tmp/cp.json" --json --frames pole >/dev/null || fail "MJCF dynamics"
 printf '<robot name="x">\n<link name="a"/>\n<joint name="j" type="wobbly"><parent link="a"/><child link="b"/></joint>\n</robot>\n' >"$tmp/bad.urdf"
 expect_error 'bad.urdf:3' "$robodyn" info "$tmp/bad.urdf"
 # convert: merged Atlas written and read back has the same coordinates.

@@ -17,6 +17,7 @@
 #include "robodyn/dynamics/frames.h"
 #include "robodyn/dynamics/loop_constraints.h"
 #include "robodyn/model/joint_kinematics.h"
+#include "robodyn/mjcf/model_file.h"
 #include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/sim/state_file.h"
 
@@ -75,7 +76,7 @@ void print_frames(const json& frames) {
 }
 
 void run_dynamics(const DynamicsOptions& o) {
-  const Mechanism m = mechanism_from_urdf(o.urdf, {.floating = o.floating});
+  const Mechanism m = mechanism_from_file(o.urdf, {.floating = o.floating});  // MJCF (.xml) through MuJoCo
   const StateFileContents input = read_state_file(o.state_file, m);
   MechanismState<double> state(m);
   const VecX<double>& q = input.q;
@@ -169,7 +170,7 @@ void run_dynamics(const DynamicsOptions& o) {
 void setup_dynamics(CLI::App& app) {
   static DynamicsOptions o;
   auto* cmd = app.add_subcommand("dynamics", "Evaluate the dynamics of a URDF model at a state");
-  cmd->add_option("urdf", o.urdf, "URDF file")->required();
+  cmd->add_option("urdf", o.urdf, "URDF file, or MJCF (.xml) read by MuJoCo")->required();
   cmd->add_option("--state", o.state_file, "JSON file with q, v, vdot, tau")->required();
   cmd->add_flag("--floating", o.floating, "Attach the root link by a floating joint");
   cmd->add_flag("--close-loops", o.close_loops, "Project q onto the loop constraints first");

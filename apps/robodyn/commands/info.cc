@@ -11,6 +11,7 @@
 #include "apps/robodyn/command_registry.h"
 #include "robodyn/dynamics/dynamics.h"
 #include "robodyn/dynamics/loop_constraints.h"
+#include "robodyn/mjcf/model_file.h"
 #include "robodyn/model/urdf_mechanism.h"
 
 namespace {
@@ -77,7 +78,7 @@ void run_info(const InfoOptions& o) {
   UrdfMechanismOptions options;
   options.floating = o.floating;
   options.merge_fixed_joints = !o.keep_fixed;
-  const Mechanism m = mechanism_from_urdf(o.urdf, options);
+  const Mechanism m = mechanism_from_file(o.urdf, options);  // MJCF (.xml) through MuJoCo
   MechanismState<double> state(m);
   const Vec3<double> com = center_of_mass(state);
   const json timings = dynamics_timings(m, state, o.timing_samples);
@@ -152,8 +153,8 @@ void run_info(const InfoOptions& o) {
 
 void setup_info(CLI::App& app) {
   static InfoOptions o;
-  auto* cmd = app.add_subcommand("info", "Summarize a URDF model: bodies, joints, coordinates, mass, timings");
-  cmd->add_option("urdf", o.urdf, "URDF file")->required()->check(CLI::ExistingFile);
+  auto* cmd = app.add_subcommand("info", "Summarize a URDF or MJCF model: bodies, joints, coordinates, mass, timings");
+  cmd->add_option("urdf", o.urdf, "URDF file, or MJCF (.xml) read by MuJoCo")->required()->check(CLI::ExistingFile);
   cmd->add_flag("--floating", o.floating, "Attach the root link by a floating joint");
   cmd->add_flag("--keep-fixed-joints", o.keep_fixed, "Do not merge fixed joints");
   cmd->add_option("--timing-samples", o.timing_samples, "Calls per timing (0: skip)")->check(CLI::NonNegativeNumber);
