@@ -33,7 +33,7 @@ include(${PROJECT_SOURCE_DIR}/cmake/mujoco.cmake)
 robodyn_find_mujoco()
 find_package(tinyxml2 QUIET GLOBAL)
 if(NOT TARGET mujoco::mujoco OR NOT tinyxml2_FOUND)
-  message(STATUS "MuJoCo or tinyxml2 not found: robodyn_mujoco_peer is not built")
+  robodyn_missing_oracle("MuJoCo" "libmujoco-dev and the OpenGL development files its CMake package needs")
   return()
 endif()
 
