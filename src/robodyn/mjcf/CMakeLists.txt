@@ -3,10 +3,12 @@
 include(${PROJECT_SOURCE_DIR}/cmake/mujoco.cmake)
 robodyn_find_mujoco()
 if(TARGET mujoco::mujoco)
-  set(_mjcf_compiler mjcf_mechanism.cc)
-  # Linked in the build tree only: an installed librobodyn_mjcf.a is used by the CLI (built
-  # here) and needs libmujoco-dev only in a consumer that calls it.
-  set(_mjcf_libs $<BUILD_INTERFACE:mujoco::mujoco>)
+  # libmujoco is not linked: mujoco_library.cc loads it when the first MJCF file is read, so
+  # programs that never read MJCF (most `robodyn` commands) do not load it at start-up. Only
+  # MuJoCo's headers are needed to build.
+  set(_mjcf_compiler mjcf_mechanism.cc mujoco_library.cc)
+  get_target_property(_mjcf_mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+  set(_mjcf_libs ${CMAKE_DL_LIBS})
 else()
   message(STATUS "MuJoCo (libmujoco-dev) not found: robodyn reads no MJCF")
   set(_mjcf_compiler mjcf_unavailable.cc)
@@ -14,3 +16,6 @@ else()
 endif()
 robodyn_module(mjcf SOURCES ${_mjcf_compiler} mjcf_coordinates.cc model_file.cc
                DEPS common spatial model PRIVATE_LIBS ${_mjcf_libs})
+if(_mjcf_mujoco_includes)
+  target_include_directories(robodyn_mjcf PRIVATE ${_mjcf_mujoco_includes})
+endif()

@@ -15,6 +15,7 @@
 #include <optional>
 
 #include "robodyn/common/error.h"
+#include "robodyn/mjcf/mujoco_library.h"
 #include "robodyn/model/mechanism_builder.h"
 
 namespace robodyn {
@@ -28,7 +29,7 @@ Transform<double> pose(const mjtNum* pos, const mjtNum* quat) {
 Transform<double> translation(const Vec3<double>& a) { return Transform<double>(Mat3<double>::Identity(), a); }
 
 std::string object_name(const mjModel* m, mjtObj type, int id, const char* prefix) {
-  const char* n = mj_id2name(m, type, id);
+  const char* n = mujoco_library().id2name(m, type, id);
   return n && *n ? std::string(n) : prefix + std::to_string(id);
 }
 
@@ -183,14 +184,14 @@ void Converter::add_geoms() {
 }
 
 struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
+  void operator()(mjModel* m) const { mujoco_library().delete_model(m); }
 };
 
 }  // namespace
 
 MjcfModel mjcf_model(const std::string& path, const MjcfOptions& options) {
   char error[1000] = "";
-  std::unique_ptr<mjModel, ModelDeleter> m(mj_loadXML(path.c_str(), nullptr, error, sizeof error));
+  std::unique_ptr<mjModel, ModelDeleter> m(mujoco_library().load_xml(path.c_str(), nullptr, error, sizeof error));
   if (!m) {
     std::string message(error);
     for (char& c : message)
