@@ -7,7 +7,7 @@
 
 #include "robodyn/common/error.h"
 
-namespace robodyn::mjcf {
+namespace robodyn {
 namespace {
 
 // The soname of Debian's libmujoco2.2.2 (the version whose headers robodyn is built with).
@@ -39,4 +39,4 @@ const MujocoLibrary& mujoco_library() {
   return library;
 }
 
-}  // namespace robodyn::mjcf
+}  // namespace robodyn

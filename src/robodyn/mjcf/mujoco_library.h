@@ -7,7 +7,7 @@
 
 #include <mujoco/mujoco.h>
 
-namespace robodyn::mjcf {
+namespace robodyn {
 
 struct MujocoLibrary {
   mjModel* (*load_xml)(const char* filename, const mjVFS* vfs, char* error, int error_size);
@@ -19,4 +19,4 @@ struct MujocoLibrary {
 /// and what is missing if it cannot be loaded.
 const MujocoLibrary& mujoco_library();
 
-}  // namespace robodyn::mjcf
+}  // namespace robodyn
