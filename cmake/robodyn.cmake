@@ -39,7 +39,9 @@ function(robodyn_module NAME)
 endfunction()
 
 # robodyn_test(NAME SOURCES ... LIBS ...)
-#   One GoogleTest executable; every TEST becomes its own CTest test.
+#   One GoogleTest executable; every TEST becomes its own CTest test, labelled `unit`. The
+#   target robodyn_unit_tests builds them all: the sanitizer stage (tools/sanitize) runs just
+#   these, not the command-line, LCM and browser tests that drive whole programs.
 function(robodyn_test NAME)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
   if(NOT ARG_SOURCES)
@@ -50,7 +52,11 @@ function(robodyn_test NAME)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
-  gtest_discover_tests(${NAME} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${ARG_TIMEOUT})
+  gtest_discover_tests(${NAME} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS unit)
+  if(NOT TARGET robodyn_unit_tests)
+    add_custom_target(robodyn_unit_tests)
+  endif()
+  add_dependencies(robodyn_unit_tests ${NAME})
 endfunction()
 
 # robodyn_missing_oracle(WHAT HOW)
