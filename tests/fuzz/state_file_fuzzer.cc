@@ -1,4 +1,4 @@
-// libFuzzer target for state files (sim/state_file.h) on a floating two-link arm (URDF in the file): any input
+// libFuzzer target for state files (sim/state_file.h) on a floating two-link arm (fuzz_arm.h): any input
 // either yields vectors of the mechanism's sizes with finite entries and unit quaternions, or
 // throws robodyn::Error with a one-line message. Built and run by tools/fuzz.
 #include <cmath>
@@ -7,29 +7,11 @@
 #include <cstdlib>
 #include <string>
 
+#include "fuzz_arm.h"
 #include "robodyn/common/error.h"
-#include "robodyn/model/urdf_mechanism.h"
-#include "robodyn/model/urdf_parser.h"
 #include "robodyn/sim/state_file.h"
 
 namespace {
-
-const char* kArm = R"(<robot name="arm">
-  <link name="base"><inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>
-  <link name="link"><inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>
-  <joint name="elbow" type="revolute"><parent link="base"/><child link="link"/><axis xyz="0 1 0"/>
-    <limit lower="-1" upper="1" effort="10" velocity="1"/></joint>
-</robot>)";
-
-const robodyn::Mechanism& arm() {
-  static const robodyn::Mechanism m = [] {
-    robodyn::UrdfParseOptions parse;
-    parse.use_package_path_environment = false;
-    return robodyn::mechanism_from_urdf_document(robodyn::parse_urdf_string(kArm, "arm.urdf", parse),
-                                                 {.floating = true});
-  }();
-  return m;
-}
 
 void require(bool ok, const char* what) {
   if (!ok) {
@@ -41,7 +23,7 @@ void require(bool ok, const char* what) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const robodyn::Mechanism& m = arm();
+  const robodyn::Mechanism& m = robodyn::fuzz::floating_arm();
   try {
     const auto s = robodyn::parse_state_file(std::string(reinterpret_cast<const char*>(data), size), m, "fuzz.json");
     require(s.q.size() == m.nq() && s.v.size() == m.nv() && s.vdot.size() == m.nv() && s.tau.size() == m.nv(),
