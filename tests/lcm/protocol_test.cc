@@ -9,6 +9,7 @@
 #include <bot_core/utime_t.hpp>
 #include <cmath>
 #include <functional>
+#include <limits>
 
 #include "allocation_counter.h"
 #include "robodyn/common/error.h"
@@ -387,6 +388,29 @@ TEST(Protocol, NodeRejectsBadStatesAndStopsOnTheStopMessage) {
   stop.utime = 1000000 + 3333;  // the simulator's last tick
   publish(transport, kStopChannel, stop);
   EXPECT_EQ(node.run(), NodeExit::stop_message);
+}
+
+// The stop's window ("within 1 s after the last state") is computed without overflow: a state
+// stamped near the largest utime, then a stop just after it, stops the node (last + 10⁶ would
+// wrap around and reject it — undefined behaviour, found by the sanitizer pass).
+TEST(Protocol, NodeStopWindowDoesNotOverflowNearTheLargestUtime) {
+  Scene s;
+  LcmTransport transport("memq://");
+  MechanismState<double> node_state(s.m);
+  ControllerNode node(transport, node_state, [](double, MechanismState<double>&, VecX<double>&) {});
+  const BotCoreCodec codec(s.m);
+  bot_core::robot_state_t msg;
+  codec.init_state_message(msg);
+  codec.to_message(0.0, s.state, VecX<double>::Zero(s.m.nv()), msg);
+  msg.utime = std::numeric_limits<int64_t>::max() - 10;
+  publish(transport, kStateChannel, msg);
+  node.spin_once(50);
+  ASSERT_EQ(node.rejected_states(), 0) << node.last_error();
+  bot_core::utime_t stop;
+  stop.utime = std::numeric_limits<int64_t>::max();
+  publish(transport, kStopChannel, stop);
+  EXPECT_EQ(node.run(), NodeExit::stop_message);
+  EXPECT_EQ(node.rejected_stops(), 0);
 }
 
 // States that arrive while the law runs are not answered late one by one: the newest waiting

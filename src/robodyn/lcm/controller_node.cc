@@ -74,7 +74,7 @@ void ControllerNode::on_stop(const void* data, int size) {
     decode_bounded(data, size, stop);
     if (last_utime_ < 0)
       why = "no state has been received yet";
-    else if (stop.utime < last_utime_ || stop.utime > last_utime_ + 1000000)
+    else if (stop.utime < last_utime_ || stop.utime - last_utime_ > 1000000)  // both ≥ 0: no overflow
       why = "utime " + std::to_string(stop.utime) + " is not within 1 s after the last state's (" +
             std::to_string(last_utime_) + ")";
   } catch (const Error& e) {
