@@ -192,6 +192,15 @@ TEST(Codec, BadStatesAreRejectedWithTheFieldNamed) {
   bot_core::robot_state_t zero_quat = msg;
   zero_quat.pose.rotation = {0, 0, 0, 0};
   EXPECT_THROW(codec.from_message(zero_quat, target), Error);
+  bot_core::robot_state_t huge = msg;  // finite, but the rotation into the base frame overflows
+  huge.pose.rotation = {0.9238795325112867, 0, 0, 0.3826834323650898};  // 45° about z
+  huge.twist.angular_velocity = {1.7e308, 1.7e308, 0};  // ω_B.x = (1.7 + 1.7)·0.707e308 = inf
+  try {
+    codec.from_message(huge, target);
+    FAIL() << "a twist that overflows was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("too large"), std::string::npos) << e.what();
+  }
   EXPECT_EQ(target.q(), q0);  // nothing was written
 }
 

@@ -134,10 +134,16 @@ double BotCoreCodec::from_message(const bot_core::robot_state_t& msg, MechanismS
     const Joint& root = mechanism_->joint(0);
     const Vec4<double> qj = quaternion_multiply(conjugate(q_PJ_), qw);
     const Mat3<double> R_WB = quaternion_to_rotation(qw);
+    const Vec3<double> p = X_PJ_.R.transpose() * (Vec3<double>(tr.x, tr.y, tr.z) - X_PJ_.p);
+    const Vec3<double> w = R_WB.transpose() * Vec3<double>(av.x, av.y, av.z);
+    const Vec3<double> lin = R_WB.transpose() * Vec3<double>(lv.x, lv.y, lv.z);
+    // Finite but huge entries (1e308) overflow in the rotation; the state must stay finite.
+    if (!p.allFinite() || !w.allFinite() || !lin.allFinite())
+      throw Error("robot_state_t: pose or twist is too large (overflows when rotated into the base frame)");
     q.segment<4>(root.q_index) = qj;
-    q.segment<3>(root.q_index + 4) = X_PJ_.R.transpose() * (Vec3<double>(tr.x, tr.y, tr.z) - X_PJ_.p);
-    v.segment<3>(root.v_index) = R_WB.transpose() * Vec3<double>(av.x, av.y, av.z);
-    v.segment<3>(root.v_index + 3) = R_WB.transpose() * Vec3<double>(lv.x, lv.y, lv.z);
+    q.segment<3>(root.q_index + 4) = p;
+    v.segment<3>(root.v_index) = w;
+    v.segment<3>(root.v_index + 3) = lin;
   }
   for (int i = 0; i < n; ++i) {
     q[q_index_[i]] = msg.joint_position[i];
