@@ -4,6 +4,7 @@
 // rejected with their field named, and no allocation once the messages are sized.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -225,6 +226,23 @@ TEST(Codec, BadCommandsAreRejected) {
   bot_core::atlas_command_t short_msg = msg;
   short_msg.num_joints = 3;
   EXPECT_THROW(codec.check_command(short_msg), Error);
+}
+
+// A joint name whose length field is 0 makes lcm-gen's decoder call assign(p, -1), which throws
+// std::length_error; the bounded decode reports it as robodyn::Error (found by fuzzing).
+TEST(Codec, AZeroStringLengthIsARobodynError) {
+  const BotCoreCodec codec(atlas());
+  bot_core::atlas_command_t msg;
+  codec.init_command_message(msg);
+  std::vector<uint8_t> bytes = encode(msg);
+  constexpr int kFirstNameLength = 8 + 8 + 4;  // after the fingerprint, utime and num_joints
+  std::fill(bytes.begin() + kFirstNameLength, bytes.begin() + kFirstNameLength + 4, 0);
+  try {
+    decode_bounded(bytes.data(), static_cast<int>(bytes.size()), codec.num_joints(), msg);
+    FAIL() << "a zero string length was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("length field is zero or negative"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Codec, NoAllocationAfterTheFirstMessage) {

@@ -1,6 +1,7 @@
 #include "robodyn/lcm/bounded_decode.h"
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 
 #include "robodyn/common/error.h"
@@ -35,7 +36,12 @@ void check_joints(const char* type, int64_t got, int expected) {
 
 template <typename Message>
 void decode_all(const char* type, const void* data, int size, Message& msg) {
-  const int used = msg.decode(data, 0, size);
+  int used = -1;
+  try {
+    used = msg.decode(data, 0, size);
+  } catch (const std::length_error&) {  // lcm-gen passes a string length ≤ 0 on to assign()
+    throw Error(std::string(type) + ": a string's length field is zero or negative");
+  }
   if (used < 0)
     throw Error(std::string(type) + ": cannot decode the message (wrong type or truncated)");
   if (used != size)
