@@ -228,20 +228,25 @@ TEST(Codec, BadCommandsAreRejected) {
   EXPECT_THROW(codec.check_command(short_msg), Error);
 }
 
-// A joint name whose length field is 0 makes lcm-gen's decoder call assign(p, -1), which throws
-// std::length_error; the bounded decode reports it as robodyn::Error (found by fuzzing).
-TEST(Codec, AZeroStringLengthIsARobodynError) {
+// A joint name whose length field is 0 makes lcm-gen's decoder call assign(p, -1) (throws
+// std::length_error); INT32_MIN makes it compute INT32_MIN − 1 (undefined behaviour). The
+// bounded decode checks the length fields first (both found by fuzzing).
+TEST(Codec, StringLengthFieldsAreCheckedBeforeDecoding) {
   const BotCoreCodec codec(atlas());
   bot_core::atlas_command_t msg;
   codec.init_command_message(msg);
-  std::vector<uint8_t> bytes = encode(msg);
+  const std::vector<uint8_t> good = encode(msg);
   constexpr int kFirstNameLength = 8 + 8 + 4;  // after the fingerprint, utime and num_joints
-  std::fill(bytes.begin() + kFirstNameLength, bytes.begin() + kFirstNameLength + 4, 0);
-  try {
-    decode_bounded(bytes.data(), static_cast<int>(bytes.size()), codec.num_joints(), msg);
-    FAIL() << "a zero string length was accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("length field is zero or negative"), std::string::npos) << e.what();
+  for (const uint8_t top : {0x00, 0x80}) {     // length 0, then INT32_MIN
+    std::vector<uint8_t> bytes = good;
+    std::fill(bytes.begin() + kFirstNameLength, bytes.begin() + kFirstNameLength + 4, 0);
+    bytes[kFirstNameLength] = top;
+    try {
+      decode_bounded(bytes.data(), static_cast<int>(bytes.size()), codec.num_joints(), msg);
+      FAIL() << "a bad string length was accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("joint name 0 has length field"), std::string::npos) << e.what();
+    }
   }
 }
 

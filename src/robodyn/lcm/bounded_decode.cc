@@ -1,7 +1,6 @@
 #include "robodyn/lcm/bounded_decode.h"
 
 #include <cstdint>
-#include <stdexcept>
 #include <string>
 
 #include "robodyn/common/error.h"
@@ -34,14 +33,24 @@ void check_joints(const char* type, int64_t got, int expected) {
                 std::to_string(expected) + " (checked before decoding)");
 }
 
+// lcm-gen's string decoder computes length − 1 (signed overflow for INT32_MIN) and passes it to
+// assign() (std::length_error for 0), so the joint names' length fields are checked first:
+// each at least 1 (the terminating NUL) and within the datagram.
+void check_strings(const char* type, const void* data, int size, int at, int count) {
+  for (int i = 0; i < count; ++i) {
+    if (size - at < 4) return;  // truncated: the generated decoder reports it
+    const int64_t length = read_big_endian(data, at, 4);
+    if (length < 1 || length > size - at - 4)
+      throw Error(std::string(type) + ": joint name " + std::to_string(i) + " has length field " +
+                  std::to_string(length) + "; a string's length field must be 1.." +
+                  std::to_string(size - at - 4));
+    at += 4 + static_cast<int>(length);
+  }
+}
+
 template <typename Message>
 void decode_all(const char* type, const void* data, int size, Message& msg) {
-  int used = -1;
-  try {
-    used = msg.decode(data, 0, size);
-  } catch (const std::length_error&) {  // lcm-gen passes a string length ≤ 0 on to assign()
-    throw Error(std::string(type) + ": a string's length field is zero or negative");
-  }
+  const int used = msg.decode(data, 0, size);
   if (used < 0)
     throw Error(std::string(type) + ": cannot decode the message (wrong type or truncated)");
   if (used != size)
@@ -56,6 +65,7 @@ void decode_bounded(const void* data, int size, int expected_joints, bot_core::r
   constexpr int kJointsAt = 8 + 8 + 7 * 8 + 6 * 8;
   check_size("robot_state_t", size, kJointsAt + 2);
   check_joints("robot_state_t", read_big_endian(data, kJointsAt, 2), expected_joints);
+  check_strings("robot_state_t", data, size, kJointsAt + 2, expected_joints);
   decode_all("robot_state_t", data, size, msg);
 }
 
@@ -65,6 +75,7 @@ void decode_bounded(const void* data, int size, int expected_joints,
   constexpr int kJointsAt = 8 + 8;
   check_size("atlas_command_t", size, kJointsAt + 4);
   check_joints("atlas_command_t", read_big_endian(data, kJointsAt, 4), expected_joints);
+  check_strings("atlas_command_t", data, size, kJointsAt + 4, expected_joints);
   decode_all("atlas_command_t", data, size, msg);
 }
 
