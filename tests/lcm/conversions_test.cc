@@ -187,6 +187,14 @@ TEST(Codec, BadStatesAreRejectedWithTheFieldNamed) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("joint_name[3] is '" + msg.joint_name[4] + "'"), std::string::npos) << e.what();
   }
+  bot_core::robot_state_t injected = msg;  // a name from the datagram is quoted on one line
+  injected.joint_name[0] = "bo\ngus";
+  try {
+    codec.from_message(injected, target);
+    FAIL() << "a wrong joint name was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("joint_name[0] is 'bo\\x0agus'"), std::string::npos) << e.what();
+  }
   bot_core::robot_state_t nan = msg;
   nan.joint_velocity[7] = std::numeric_limits<float>::quiet_NaN();
   EXPECT_THROW(codec.from_message(nan, target), Error);

@@ -1,1 +1,1 @@
-robodyn_module(common SOURCES bounded_file.cc interrupt.cc option_checks.cc)
+robodyn_module(common SOURCES bounded_file.cc interrupt.cc option_checks.cc printable.cc)

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "robodyn/common/error.h"
+#include "robodyn/common/printable.h"
 
 namespace robodyn::lcm {
 
@@ -24,7 +25,7 @@ void check_names(const Names& got, const std::vector<std::string>& expected, con
                  const char* field) {
   for (size_t i = 0; i < expected.size(); ++i)
     if (got[i] != expected[i])
-      throw Error(std::string(message_type) + ": " + field + "[" + std::to_string(i) + "] is '" + got[i] +
+      throw Error(std::string(message_type) + ": " + field + "[" + std::to_string(i) + "] is '" + printable(got[i]) +
                   "'; expected '" + expected[i] + "' (joints in tree order)");
 }
 

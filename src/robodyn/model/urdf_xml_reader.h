@@ -13,15 +13,14 @@
 #include <Eigen/Core>
 #include <tinyxml2.h>
 
+#include "robodyn/common/printable.h"
+
 namespace robodyn::urdf_detail {
 
 using tinyxml2::XMLElement;
 
-/// `text` made safe for a one-line message: control characters escaped, text longer than
-/// `max_length` bytes cut short and marked with "…".
-std::string printable(std::string_view text, std::size_t max_length = 80);
-/// printable(text) in double quotes, with quotes and backslashes escaped.
-std::string quote_text(std::string_view text);
+using robodyn::printable;  // common/printable.h
+using robodyn::quote_text;
 /// The element's tag name, printable.
 std::string tag_name(const XMLElement* element);
 
