@@ -187,6 +187,14 @@ TEST(Codec, BadStatesAreRejectedWithTheFieldNamed) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("joint_name[3] is '" + msg.joint_name[4] + "'"), std::string::npos) << e.what();
   }
+  bot_core::robot_state_t injected = msg;  // a name from the datagram is quoted on one line
+  injected.joint_name[0] = "bo\ngus";
+  try {
+    codec.from_message(injected, target);
+    FAIL() << "a wrong joint name was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("joint_name[0] is 'bo\\x0agus'"), std::string::npos) << e.what();
+  }
   bot_core::robot_state_t nan = msg;
   nan.joint_velocity[7] = std::numeric_limits<float>::quiet_NaN();
   EXPECT_THROW(codec.from_message(nan, target), Error);
@@ -228,20 +236,25 @@ TEST(Codec, BadCommandsAreRejected) {
   EXPECT_THROW(codec.check_command(short_msg), Error);
 }
 
-// A joint name whose length field is 0 makes lcm-gen's decoder call assign(p, -1), which throws
-// std::length_error; the bounded decode reports it as robodyn::Error (found by fuzzing).
-TEST(Codec, AZeroStringLengthIsARobodynError) {
+// A joint name whose length field is 0 makes lcm-gen's decoder call assign(p, -1) (throws
+// std::length_error); INT32_MIN makes it compute INT32_MIN − 1 (undefined behaviour). The
+// bounded decode checks the length fields first (both found by fuzzing).
+TEST(Codec, StringLengthFieldsAreCheckedBeforeDecoding) {
   const BotCoreCodec codec(atlas());
   bot_core::atlas_command_t msg;
   codec.init_command_message(msg);
-  std::vector<uint8_t> bytes = encode(msg);
+  const std::vector<uint8_t> good = encode(msg);
   constexpr int kFirstNameLength = 8 + 8 + 4;  // after the fingerprint, utime and num_joints
-  std::fill(bytes.begin() + kFirstNameLength, bytes.begin() + kFirstNameLength + 4, 0);
-  try {
-    decode_bounded(bytes.data(), static_cast<int>(bytes.size()), codec.num_joints(), msg);
-    FAIL() << "a zero string length was accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("length field is zero or negative"), std::string::npos) << e.what();
+  for (const uint8_t top : {0x00, 0x80}) {     // length 0, then INT32_MIN
+    std::vector<uint8_t> bytes = good;
+    std::fill(bytes.begin() + kFirstNameLength, bytes.begin() + kFirstNameLength + 4, 0);
+    bytes[kFirstNameLength] = top;
+    try {
+      decode_bounded(bytes.data(), static_cast<int>(bytes.size()), codec.num_joints(), msg);
+      FAIL() << "a bad string length was accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("joint name 0 has length field"), std::string::npos) << e.what();
+    }
   }
 }
 
