@@ -30,7 +30,7 @@ set(ROBODYN_PYTHON_PACKAGE ${ROBODYN_PYTHON_DIR}/robodyn)
 
 # Few translation units, by area: pybind11 code is slow to compile.
 pybind11_add_module(robodyn_python MODULE NO_EXTRAS
-  src/module.cc src/dynamics.cc src/sim.cc src/viz.cc src/qp_control.cc)
+  src/module.cc src/editing.cc src/dynamics.cc src/dual.cc src/sim.cc src/viz.cc src/qp_control.cc)
 set_target_properties(robodyn_python PROPERTIES
   OUTPUT_NAME _robodyn
   LIBRARY_OUTPUT_DIRECTORY ${ROBODYN_PYTHON_PACKAGE}

@@ -85,6 +85,8 @@ void init_sim(py::module_& m);
 void init_viz(py::module_& m);
 void init_qp(py::module_& m);
 void init_control(py::module_& m);
+void init_editing(py::module_& m);  // python/src/editing.cc
+void init_dual(py::module_& m);     // python/src/dual.cc: robodyn.Dual and robodyn.dual
 void init_scalars(py::module_& m);  // python/src/scalars.cc, with ROBODYN_PYTHON_SCALARS
 
 }  // namespace robodyn::python

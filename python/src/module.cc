@@ -291,7 +291,9 @@ PYBIND11_MODULE(_robodyn, m) {
     }
   });
   python::init_model(m);
+  python::init_editing(m);
   python::init_dynamics(m);
+  python::init_dual(m);
   python::init_sim(m);
   python::init_viz(m);
   auto qp = m.def_submodule("qp", "Parameterized QPs (Parametron.jl-style): build once, re-solve.");

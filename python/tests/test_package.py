@@ -12,13 +12,13 @@ def public(module):
 
 
 def test_docstrings_everywhere():
-    for module in (_robodyn, _robodyn.qp):
+    for module in (_robodyn, _robodyn.qp, _robodyn.dual):
         undocumented = [n for n in public(module) if not (getattr(module, n).__doc__ or "").strip()]
         assert not undocumented, undocumented
 
 
 def test_stubs_cover_the_module():
-    for module, stub in ((_robodyn, "_robodyn.pyi"), (_robodyn.qp, "qp.pyi")):
+    for module, stub in ((_robodyn, "_robodyn.pyi"), (_robodyn.qp, "qp.pyi"), (_robodyn.dual, "dual.pyi")):
         text = (PACKAGE / stub).read_text()
         missing = [n for n in public(module) if n not in text]
         assert not missing, (stub, missing)
