@@ -4,6 +4,7 @@
 // rejected with their field named, and no allocation once the messages are sized.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -192,6 +193,15 @@ TEST(Codec, BadStatesAreRejectedWithTheFieldNamed) {
   bot_core::robot_state_t zero_quat = msg;
   zero_quat.pose.rotation = {0, 0, 0, 0};
   EXPECT_THROW(codec.from_message(zero_quat, target), Error);
+  bot_core::robot_state_t huge = msg;  // finite, but the rotation into the base frame overflows
+  huge.pose.rotation = {0.9238795325112867, 0, 0, 0.3826834323650898};  // 45° about z
+  huge.twist.angular_velocity = {1.7e308, 1.7e308, 0};  // ω_B.x = (1.7 + 1.7)·0.707e308 = inf
+  try {
+    codec.from_message(huge, target);
+    FAIL() << "a twist that overflows was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("too large"), std::string::npos) << e.what();
+  }
   EXPECT_EQ(target.q(), q0);  // nothing was written
 }
 
@@ -216,6 +226,23 @@ TEST(Codec, BadCommandsAreRejected) {
   bot_core::atlas_command_t short_msg = msg;
   short_msg.num_joints = 3;
   EXPECT_THROW(codec.check_command(short_msg), Error);
+}
+
+// A joint name whose length field is 0 makes lcm-gen's decoder call assign(p, -1), which throws
+// std::length_error; the bounded decode reports it as robodyn::Error (found by fuzzing).
+TEST(Codec, AZeroStringLengthIsARobodynError) {
+  const BotCoreCodec codec(atlas());
+  bot_core::atlas_command_t msg;
+  codec.init_command_message(msg);
+  std::vector<uint8_t> bytes = encode(msg);
+  constexpr int kFirstNameLength = 8 + 8 + 4;  // after the fingerprint, utime and num_joints
+  std::fill(bytes.begin() + kFirstNameLength, bytes.begin() + kFirstNameLength + 4, 0);
+  try {
+    decode_bounded(bytes.data(), static_cast<int>(bytes.size()), codec.num_joints(), msg);
+    FAIL() << "a zero string length was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("length field is zero or negative"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Codec, NoAllocationAfterTheFirstMessage) {
