@@ -58,6 +58,12 @@ class Joint:
     damping: float
     friction: float
 
+class MimicJoint:
+    joint: str
+    mimicked: str
+    multiplier: float
+    offset: float
+
 class LoopJoint:
     name: str
     type: JointType
@@ -105,6 +111,7 @@ class Mechanism:
     bodies: list[Body]
     joints: list[Joint]
     loop_joints: list[LoopJoint]
+    mimic_joints: list[MimicJoint]
     frames: list[Frame]
     collisions: list[Collision]
     visuals: list[Visual]

@@ -190,6 +190,12 @@ void init_model(py::module_& m) {
       .def_readonly("X_2J", &LoopJoint::X_2J)
       .def_readonly("axis", &LoopJoint::axis);
 
+  py::class_<MimicJoint>(m, "MimicJoint", "A URDF <mimic>: q_joint = multiplier * q_mimicked + offset (a constraint).")
+      .def_readonly("joint", &MimicJoint::joint)
+      .def_readonly("mimicked", &MimicJoint::mimicked)
+      .def_readonly("multiplier", &MimicJoint::multiplier)
+      .def_readonly("offset", &MimicJoint::offset);
+
   py::class_<Frame>(m, "Frame", "A named frame fixed to a body (merged links stay as frames).")
       .def_readonly("name", &Frame::name)
       .def_readonly("body", &Frame::body)
@@ -258,6 +264,7 @@ void init_model(py::module_& m) {
       .def_property_readonly("bodies", &Mechanism::bodies, "All bodies (copies), index = body id.")
       .def_property_readonly("joints", &Mechanism::joints, "All tree joints (copies), index = joint id.")
       .def_property_readonly("loop_joints", &Mechanism::loop_joints)
+      .def_property_readonly("mimic_joints", &Mechanism::mimic_joints)
       .def_property_readonly("frames", &Mechanism::frames)
       .def_property_readonly("collisions", &Mechanism::collisions)
       .def_property_readonly("visuals", &Mechanism::visuals)

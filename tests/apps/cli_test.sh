@@ -79,6 +79,15 @@ expect_error "MuJoCo cannot compile the model: Error: mass and inertia of moving
 expect_error "an MJCF model declares its free joints" "$robodyn" info "$models/mjcf/cartpole.xml" --floating
 echo '{"q": [0.1, 0.2]}' >"$tmp/cp.json"
 "$robodyn" dynamics "$models/mjcf/cartpole.xml" --state "$tmp/cp.json" --json --frames pole >/dev/null || fail "MJCF dynamics"
+
+# Mimic joints are listed by info and are constraint rows of dynamics.
+gi=$("$robodyn" info "$models/gripper/mimic_gripper.urdf" --json --timing-samples 0)
+[[ $(json_get '.mimic_joints[1]' <<<"$gi") == '{"joint":"right_tip_joint","mimics":"left_tip_joint","multiplier":0.5,"offset":0.1}' ]] ||
+  fail "info mimic_joints: $(json_get '.mimic_joints' <<<"$gi")"
+echo '{"q": [0.3, 0.02, 0.02, 0.2, 0.2]}' >"$tmp/g.json"
+gd=$("$robodyn" dynamics "$models/gripper/mimic_gripper.urdf" --state "$tmp/g.json" --json)
+[[ $(json_get '.loop_constraints.lambda_names' <<<"$gd") == '["right_finger_joint[0]","right_tip_joint[0]"]' ]] ||
+  fail "dynamics mimic rows: $(json_get '.loop_constraints.lambda_names' <<<"$gd")"
 printf '<robot name="x">\n<link name="a"/>\n<joint name="j" type="wobbly"><parent link="a"/><child link="b"/></joint>\n</robot>\n' >"$tmp/bad.urdf"
 expect_error 'bad.urdf:3' "$robodyn" info "$tmp/bad.urdf"
 # convert: merged Atlas written and read back has the same coordinates.

@@ -16,6 +16,7 @@
 #include "robodyn/dynamics/dynamics.h"
 #include "robodyn/dynamics/frames.h"
 #include "robodyn/dynamics/loop_constraints.h"
+#include "robodyn/dynamics/mimic_constraints.h"
 #include "robodyn/model/joint_kinematics.h"
 #include "robodyn/mjcf/model_file.h"
 #include "robodyn/model/urdf_mechanism.h"
@@ -82,7 +83,7 @@ void run_dynamics(const DynamicsOptions& o) {
   const VecX<double>& q = input.q;
   state.set_q(q);
   json closure = nullptr;
-  if (o.close_loops && !m.loop_joints().empty()) {
+  if (o.close_loops && num_loop_constraints(m) > 0) {
     const LoopClosureReport r = close_loops_report(state, 1e-12, 200);
     if (!r.converged)
       throw Error("--close-loops: the loops do not close from the given q (residual " + std::to_string(r.residual) +
@@ -98,13 +99,13 @@ void run_dynamics(const DynamicsOptions& o) {
   inverse_dynamics(state, result, vdot, id);
   forward_dynamics_aba(state, result, tau);
   json loops = nullptr;
-  if (!m.loop_joints().empty()) {
+  if (num_loop_constraints(m) > 0) {  // loop joints or mimic couplings
     ConstrainedDynamicsWorkspace<double> w(m);
     constrained_forward_dynamics(state, result, tau, w, {.stabilize = !o.no_baumgarte});
     json names = json::array();
-    for (size_t j = 0; j < m.loop_joints().size(); ++j)
+    for (size_t j = 0; j + 1 < w.row_begin.size(); ++j)
       for (int r = w.row_begin[j]; r < w.row_begin[j + 1]; ++r)
-        names.push_back(m.loop_joints()[j].name + "[" + std::to_string(r - w.row_begin[j]) + "]");
+        names.push_back(constraint_group_name(m, static_cast<int>(j)) + "[" + std::to_string(r - w.row_begin[j]) + "]");
     const VecX<double> residual = w.K * result.vdot + w.k;
     loops = {{"baumgarte", !o.no_baumgarte},
              {"lambda_names", names},

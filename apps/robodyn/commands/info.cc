@@ -74,6 +74,14 @@ json dynamics_timings(const Mechanism& m, MechanismState<double>& state, int sam
   return timings;
 }
 
+// [{joint, mimics, multiplier, offset}]: q_joint = multiplier · q_mimics + offset.
+json mimic_joints_json(const Mechanism& m) {
+  json out = json::array();
+  for (const MimicJoint& c : m.mimic_joints())
+    out.push_back({{"joint", c.joint}, {"mimics", c.mimicked}, {"multiplier", c.multiplier}, {"offset", c.offset}});
+  return out;
+}
+
 void run_info(const InfoOptions& o) {
   UrdfMechanismOptions options;
   options.floating = o.floating;
@@ -110,6 +118,7 @@ void run_info(const InfoOptions& o) {
               {"q_names", m.q_names()}, {"v_names", m.v_names()},
               {"bodies", bodies}, {"joints", joints}, {"num_loop_joints", m.loop_joints().size()},
               {"num_loop_constraints", num_loop_constraints(m)}, {"loop_joints", loops},
+              {"mimic_joints", mimic_joints_json(m)},
               {"loop_closure", closure}, {"timings", timings},
               {"warnings", m.warnings()}};
   if (o.json) {
@@ -125,6 +134,8 @@ void run_info(const InfoOptions& o) {
   for (const Joint& j : m.joints())
     std::cout << "    " << std::left << std::setw(28) << j.name << std::setw(10) << joint_type_name(j.type)
               << m.body(j.parent).name << " -> " << m.body(j.child).name << "\n";
+  for (const MimicJoint& c : m.mimic_joints())
+    std::cout << "    mimic: " << c.joint << " = " << c.multiplier << " * " << c.mimicked << " + " << c.offset << "\n";
   if (!m.loop_joints().empty()) {
     std::cout << "  loop joints: " << m.loop_joints().size() << " (" << num_loop_constraints(m) << " constraint rows)\n";
     for (const LoopJoint& l : m.loop_joints())

@@ -9,6 +9,7 @@
 
 #include "robodyn/common/error.h"
 #include "robodyn/dynamics/inverse_dynamics.h"
+#include "robodyn/dynamics/mimic_constraints.h"
 #include "robodyn/dynamics/tree_cholesky.h"
 
 namespace robodyn {
@@ -63,12 +64,12 @@ int pair_index(int a, int b) { return b * (b + 1) / 2 + a; }  // a ≤ b
 int num_loop_constraints(const Mechanism& m) {
   int nc = 0;
   for (const LoopJoint& l : m.loop_joints()) nc += static_cast<int>(constraint_subspace(l).cols());
-  return nc;
+  return nc + static_cast<int>(m.mimic_joints().size());
 }
 
 template <typename T>
 ConstrainedDynamicsWorkspace<T>::ConstrainedDynamicsWorkspace(const Mechanism& m) {
-  const int nv = m.nv(), nl = static_cast<int>(m.loop_joints().size());
+  const int nv = m.nv();
   row_begin.push_back(0);
   for (const LoopJoint& l : m.loop_joints()) {
     T_J.push_back(constraint_subspace(l));
@@ -85,6 +86,8 @@ ConstrainedDynamicsWorkspace<T>::ConstrainedDynamicsWorkspace(const Mechanism& m
     path_dofs.push_back(std::move(dofs));
     k_cols.push_back(std::move(cols));
   }
+  add_mimic_groups(m, *this);  // one-row groups after the loop joints'
+  const int nl = static_cast<int>(row_begin.size()) - 1;
   shared.resize(static_cast<size_t>(nl) * (nl + 1) / 2);
   for (int b = 0; b < nl; ++b)
     for (int a = 0; a <= b; ++a)
@@ -114,6 +117,7 @@ ConstrainedDynamicsWorkspace<T>::ConstrainedDynamicsWorkspace(const Mechanism& m
 template <typename T>
 void loop_constraints(MechanismState<T>& state, ConstrainedDynamicsWorkspace<T>& w) {
   const Mechanism& m = state.mechanism();
+  mimic_constraints(state, w);
   const Mat6X<T>& S = state.S_W();
   for (size_t j = 0; j < m.loop_joints().size(); ++j) {
     const LoopJoint& l = m.loop_joints()[j];
@@ -154,7 +158,7 @@ void constrained_forward_dynamics(MechanismState<T>& state, DynamicsResult<T>& r
                                   std::type_identity_t<ExternalWrenches<T>> external) {
   using std::sqrt;
   const Mechanism& m = state.mechanism();
-  const int nv = m.nv(), nc = w.nc, nl = static_cast<int>(m.loop_joints().size());
+  const int nv = m.nv(), nc = w.nc, nl = static_cast<int>(w.row_begin.size()) - 1;  // loop joints, then mimics
   const int* anc = m.dof_ancestors().data();
   const int* off = m.dof_ancestor_offsets().data();
   mass_matrix_and_bias(state, result, external);
@@ -301,9 +305,9 @@ LoopClosureReport close_loops_report(MechanismState<double>& state, double toler
   }
   report.residual = err;
   report.converged = err <= tolerance;
-  for (size_t j = 0; j < m.loop_joints().size(); ++j) {
+  for (size_t j = 0; j + 1 < w.row_begin.size(); ++j) {
     const double ej = w.e.segment(w.row_begin[j], w.row_begin[j + 1] - w.row_begin[j]).norm();
-    if (ej >= report.worst_error) report.worst_error = ej, report.worst_loop_joint = m.loop_joints()[j].name;
+    if (ej >= report.worst_error) report.worst_error = ej, report.worst_loop_joint = constraint_group_name(m, static_cast<int>(j));
   }
   return report;
 }

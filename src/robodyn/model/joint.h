@@ -84,4 +84,16 @@ struct LoopJoint {
   Vec3<double> axis = Vec3<double>::UnitX();
 };
 
+/// A URDF <mimic>: `joint`'s coordinate follows `mimicked`'s, q = multiplier · q_mimicked + offset
+/// (so v = multiplier · v_mimicked), for one-coordinate joints. The mimicking joint keeps its
+/// coordinate; the relation is a holonomic coupling constraint, enforced with the loop
+/// constraints (dynamics/loop_constraints.h; docs/editing.md#mimic-joints says why).
+struct MimicJoint {
+  std::string joint;     ///< the mimicking joint
+  std::string mimicked;  ///< the joint it follows
+  double multiplier = 1.0;
+  double offset = 0.0;   ///< [rad or m]
+  JointId joint_id = -1, mimicked_id = -1;  ///< set in a built Mechanism
+};
+
 }  // namespace robodyn

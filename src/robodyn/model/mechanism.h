@@ -36,6 +36,8 @@ class Mechanism {
   const std::vector<Frame>& frames() const { return frames_; }
   const Frame& frame(FrameId id) const { return frames_.at(id); }
   const std::vector<LoopJoint>& loop_joints() const { return loop_joints_; }
+  /// URDF <mimic> couplings, enforced as constraints together with the loop joints.
+  const std::vector<MimicJoint>& mimic_joints() const { return mimic_joints_; }
   const std::vector<Visual>& visuals() const { return visuals_; }
   const std::vector<Collision>& collisions() const { return collisions_; }
   const Vec3<double>& gravity() const { return gravity_; }  ///< [m/s²] in the world
@@ -83,6 +85,7 @@ class Mechanism {
   std::vector<Joint> joints_;
   std::vector<Frame> frames_;
   std::vector<LoopJoint> loop_joints_;
+  std::vector<MimicJoint> mimic_joints_;
   std::vector<Visual> visuals_;
   std::vector<Collision> collisions_;
   Vec3<double> gravity_{0.0, 0.0, -9.81};

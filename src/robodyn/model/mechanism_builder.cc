@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "robodyn/common/error.h"
+#include "robodyn/model/mimic_joints.h"
 #include "robodyn/model/name_lookup.h"
 
 namespace robodyn {
@@ -135,6 +136,7 @@ FrameId MechanismBuilder::add_frame(const std::string& name, BodyId body,
 void MechanismBuilder::add_visual(const Visual& visual) { visuals_.push_back(visual); }
 void MechanismBuilder::add_collision(const Collision& c) { collisions_.push_back(c); }
 void MechanismBuilder::add_loop_joint(const LoopJoint& joint) { loop_joints_.push_back(joint); }
+void MechanismBuilder::add_mimic_joint(const MimicJoint& mimic) { mimic_joints_.push_back(mimic); }
 
 BodyId MechanismBuilder::find_body(const std::string& name) const {
   std::vector<std::string> names;
@@ -295,6 +297,7 @@ Mechanism MechanismBuilder::build(const BuildOptions& options) const {
     l.body2 = new_id[host[l.body2]];
     m.loop_joints_.push_back(l);
   }
+  m.mimic_joints_ = resolve_mimic_joints(m, mimic_joints_);
 
   // --- physical validity of every moving body (after merging, docs/design.md#model-state-and-result): a body on a
   // fixed joint moves with its parent, so its inertia is lumped into the nearest body with

@@ -45,6 +45,8 @@ class MechanismBuilder {
   void add_visual(const Visual& visual);
   void add_collision(const Collision& collision);
   void add_loop_joint(const LoopJoint& joint);
+  /// A coupling q_joint = multiplier · q_mimicked + offset between two joints, by name.
+  void add_mimic_joint(const MimicJoint& mimic);
   void set_gravity(const Vec3<double>& g) { gravity_ = g; }
 
   int num_bodies() const { return static_cast<int>(bodies_.size()); }
@@ -61,6 +63,7 @@ class MechanismBuilder {
   std::vector<Visual> visuals_;
   std::vector<Collision> collisions_;
   std::vector<LoopJoint> loop_joints_;
+  std::vector<MimicJoint> mimic_joints_;
   Vec3<double> gravity_{0.0, 0.0, -9.81};
 };
 

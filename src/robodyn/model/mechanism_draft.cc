@@ -1,6 +1,8 @@
 // MechanismDraft (mechanism_draft.h): a built Mechanism taken apart into builder inputs.
 #include "robodyn/model/mechanism_draft.h"
 
+#include <algorithm>
+
 #include "robodyn/common/error.h"
 #include "robodyn/model/name_lookup.h"
 
@@ -41,6 +43,7 @@ MechanismDraft MechanismDraft::from(const Mechanism& m) {
   d.visuals = m.visuals();
   d.collisions = m.collisions();
   d.loop_joints = m.loop_joints();
+  d.mimic_joints = m.mimic_joints();
   d.strict_inertia = m.warnings().empty();
   return d;
 }
@@ -56,6 +59,11 @@ Mechanism MechanismDraft::build() const {
   for (const Visual& v : visuals) b.add_visual(v);
   for (const Collision& c : collisions) b.add_collision(c);
   for (const LoopJoint& l : loop_joints) b.add_loop_joint(l);
+  auto in_draft = [&](const std::string& joint) {
+    return std::any_of(joints.begin(), joints.end(), [&](const JointSpec& s) { return s.name == joint; });
+  };
+  for (const MimicJoint& c : mimic_joints)
+    if (in_draft(c.joint) && in_draft(c.mimicked)) b.add_mimic_joint(c);
   return b.build({.merge_fixed_joints = false, .strict_inertia = strict_inertia});
 }
 

@@ -19,6 +19,7 @@ struct MechanismDraft {
   std::vector<Visual> visuals;
   std::vector<Collision> collisions;
   std::vector<LoopJoint> loop_joints;
+  std::vector<MimicJoint> mimic_joints;  ///< kept by build() while both joints are in the draft
   bool strict_inertia = true;       ///< false when the source was built leniently
 
   /// The bodies, joints (fixed ones kept), frames, geometry and loop joints of `m`, in its

@@ -1,5 +1,7 @@
 #include "robodyn/model/urdf_mechanism.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <limits>
 
@@ -39,6 +41,16 @@ JointLimits to_limits(const UrdfJoint& j) {
   l.velocity = {j.limits.velocity.value_or(inf)};
   l.effort = {j.limits.effort.value_or(inf)};
   return l;
+}
+
+// <mimic> couplings whose mimicked joint exists (the parser warns about the others).
+void add_mimic_joints(const UrdfDocument& doc, MechanismBuilder& builder) {
+  for (const UrdfJoint& j : doc.joints) {
+    if (!j.mimic) continue;
+    const bool known = std::any_of(doc.joints.begin(), doc.joints.end(),
+                                   [&](const UrdfJoint& other) { return other.name == j.mimic->joint; });
+    if (known) builder.add_mimic_joint(MimicJoint{j.name, j.mimic->joint, j.mimic->multiplier, j.mimic->offset});
+  }
 }
 
 }  // namespace
@@ -87,6 +99,7 @@ Mechanism mechanism_from_urdf_document(const UrdfDocument& doc, const UrdfMechan
     spec.friction = uj.dynamics.friction;
     builder.add_joint(spec);
   }
+  add_mimic_joints(doc, builder);
   for (std::size_t li = 0; li < doc.links.size(); ++li) {
     const UrdfLink& link = doc.links[li];
     for (const UrdfVisual& v : link.visuals) {

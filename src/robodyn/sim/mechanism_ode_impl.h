@@ -31,11 +31,11 @@ MechanismOde<T>::MechanismOde(const Mechanism& mechanism, const SoftContact* con
     else if (j.type == JointType::floating) quaternion_joints_.push_back(j.child - 1);
     else if (j.type != JointType::fixed) other_joints_.push_back(j.child - 1);
   }
-  if (!mechanism.loop_joints().empty()) {
+  if (num_loop_constraints(mechanism) > 0) {  // loop joints or mimic couplings
     if constexpr (std::is_same_v<T, double> || std::is_same_v<T, Dual>)
       loops_ = std::make_unique<ConstrainedDynamicsWorkspace<T>>(mechanism);
     else
-      throw Error("MechanismOde: '" + mechanism.name() + "' has loop joints; their dynamics are built for double and Dual");
+      throw Error("MechanismOde: '" + mechanism.name() + "' has loop joints or mimic joints; their dynamics are built for double and Dual");
   }
 }
 
