@@ -5,6 +5,7 @@
 // form; bad <mimic> elements are refused with the joint's name.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "models_dir.h"
@@ -87,8 +88,8 @@ TEST(MimicJoints, VerticalFingersMatchTheClosedForm) {
     <link name="base"/>
     <link name="left"><inertial><mass value="0.3"/><inertia ixx="1e-4" iyy="1e-4" izz="1e-4" ixy="0" ixz="0" iyz="0"/></inertial></link>
     <link name="right"><inertial><mass value="0.2"/><inertia ixx="1e-4" iyy="1e-4" izz="1e-4" ixy="0" ixz="0" iyz="0"/></inertial></link>
-    <joint name="l" type="prismatic"><parent link="base"/><child link="left"/><axis xyz="0 0 1"/></joint>
-    <joint name="r" type="prismatic"><parent link="base"/><child link="right"/><axis xyz="0 0 -1"/><mimic joint="l"/></joint>
+    <joint name="l" type="prismatic"><parent link="base"/><child link="left"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="10" velocity="1"/></joint>
+    <joint name="r" type="prismatic"><parent link="base"/><child link="right"/><axis xyz="0 0 -1"/><limit lower="-1" upper="1" effort="10" velocity="1"/><mimic joint="l"/></joint>
   </robot>)";
   const Mechanism m = mechanism_from_urdf_document(parse_urdf_string(urdf, "fingers.urdf", {}));
   MechanismState<double> state(m);
