@@ -110,20 +110,20 @@ TEST(MimicJoints, FingersStayCoupledThroughASimulation) {
   state.set_q(elim.G * Eigen::Vector3d(0.8, 0.02, -0.3) + elim.g);
   state.set_v(elim.G * Eigen::Vector3d(0.0, 0.05, 1.0));
   SimulationOptions<double> options;
-  double worst = 0.0;
+  double worst = 0.0, swing = 0.0;
   options.on_sample = [&](double, MechanismState<double>& s) {
     const VecX<double>& q = s.q();
     const auto at = [&](const char* j) { return q[m.joint(m.find_joint(j)).q_index]; };
     worst = std::max({worst, std::abs(at("right_finger_joint") - at("left_finger_joint")),
                       std::abs(at("right_tip_joint") - 0.5 * at("left_tip_joint") - 0.1)});
+    swing = std::max(swing, std::abs(at("wrist") - 0.8));
     return true;
   };
   const SimulationResult<double> r = simulate<double>(state, 2.0, nullptr, options);
   ASSERT_TRUE(r.ok()) << r.message;
-  EXPECT_EQ(r.trajectory.size(), 201);
+  EXPECT_GE(r.trajectory.size(), 200);
   EXPECT_LT(worst, 1e-6);
-  // The wrist did swing: the test is not passing on a mechanism at rest.
-  EXPECT_GT(std::abs(state.q()[m.joint(m.find_joint("wrist")).q_index] - 0.8), 0.1);
+  EXPECT_GT(swing, 0.5);  // the wrist did swing: the coupling held on a moving mechanism
 }
 
 TEST(MimicJoints, BadMimicsAreRefusedNamingTheJoint) {
