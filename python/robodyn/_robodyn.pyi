@@ -59,6 +59,12 @@ class Joint:
     damping: float
     friction: float
 
+class MimicJoint:
+    joint: str
+    mimicked: str
+    multiplier: float
+    offset: float
+
 class LoopJoint:
     name: str
     type: JointType
@@ -106,6 +112,7 @@ class Mechanism:
     bodies: list[Body]
     joints: list[Joint]
     loop_joints: list[LoopJoint]
+    mimic_joints: list[MimicJoint]
     frames: list[Frame]
     collisions: list[Collision]
     visuals: list[Visual]
