@@ -88,11 +88,11 @@ class Visual:
 class Mechanism:
     @staticmethod
     def from_urdf(path: str, *, floating: bool = False, merge_fixed_joints: bool = True,
-                  strict_inertia: bool = True, package_dirs: Sequence[str] = ...,
+                  strict: bool = False, package_dirs: Sequence[str] = ...,
                   use_package_path_environment: bool = True) -> Mechanism: ...
     @staticmethod
     def from_urdf_string(xml: str, source_name: str = "<string>", *, floating: bool = False,
-                         merge_fixed_joints: bool = True, strict_inertia: bool = True,
+                         merge_fixed_joints: bool = True, strict: bool = False,
                          package_dirs: Sequence[str] = ..., use_package_path_environment: bool = True,
                          base_directory: str = "") -> Mechanism: ...
     name: str

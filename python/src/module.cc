@@ -111,7 +111,7 @@ UrdfMechanismOptions urdf_options(bool floating, bool merge, bool strict, std::v
   UrdfMechanismOptions o;
   o.floating = floating;
   o.merge_fixed_joints = merge;
-  o.strict_inertia = strict;
+  o.strict = strict;
   o.parse.package_dirs = std::move(package_dirs);
   o.parse.use_package_path_environment = use_env;
   o.parse.base_directory = std::move(base_directory);
@@ -119,7 +119,7 @@ UrdfMechanismOptions urdf_options(bool floating, bool merge, bool strict, std::v
 }
 
 const char* geometry_kind(const Geometry& g) {
-  static const char* names[] = {"box", "sphere", "cylinder", "mesh"};
+  static const char* names[] = {"box", "sphere", "cylinder", "mesh", "capsule"};
   return names[g.index()];
 }
 
@@ -220,10 +220,10 @@ void init_model(py::module_& m) {
                 mechanism_from_urdf(path, urdf_options(floating, merge, strict, std::move(dirs), env, "")));
           },
           py::arg("path"), py::kw_only(), py::arg("floating") = false, py::arg("merge_fixed_joints") = true,
-          py::arg("strict_inertia") = true, py::arg("package_dirs") = std::vector<std::string>{},
+          py::arg("strict") = false, py::arg("package_dirs") = std::vector<std::string>{},
           py::arg("use_package_path_environment") = true,
           "Reads a URDF file. floating: attach the root by a floating joint; merge_fixed_joints; "
-          "strict_inertia: invalid inertias are errors (else warnings); package_dirs: searched first "
+          "strict: physics warnings (defaulted inertias, singular joints, ...) are errors; package_dirs: searched first "
           "for package://NAME/. Raises UrdfError('FILE:LINE: ...') on bad input.")
       .def_static(
           "from_urdf_string",
@@ -234,7 +234,7 @@ void init_model(py::module_& m) {
                 mechanism_from_urdf_document(parse_urdf_string(xml, source_name, o.parse), o));
           },
           py::arg("xml"), py::arg("source_name") = "<string>", py::kw_only(), py::arg("floating") = false,
-          py::arg("merge_fixed_joints") = true, py::arg("strict_inertia") = true,
+          py::arg("merge_fixed_joints") = true, py::arg("strict") = false,
           py::arg("package_dirs") = std::vector<std::string>{}, py::arg("use_package_path_environment") = true,
           py::arg("base_directory") = "",
           "The same from URDF text; errors name `source_name` and the line.")

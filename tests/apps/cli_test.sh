@@ -50,6 +50,27 @@ expect_error 'cannot open' "$robodyn" dynamics "$models/rbd_test_urdf/Acrobot.ur
 expect_error 'missing.urdf' "$robodyn" dynamics "$tmp/missing.urdf" --state "$tmp/s.json"
 printf '<robot name="x">\n<link name="a"/>\n<joint name="j" type="wobbly"><parent link="a"/><child link="b"/></joint>\n</robot>\n' >"$tmp/bad.urdf"
 expect_error 'bad.urdf:3' "$robodyn" info "$tmp/bad.urdf"
+# Leniency (docs/models.md): a massless leaf loads with a warning naming its joint and file
+# warnings with file:line (info --json lists both), --strict refuses it, dynamics fails naming it.
+printf '<robot name="r">\n<link name="arm"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>\n<link name="finger"/>\n<joint name="knuckle" type="continuous"><parent link="arm"/><child link="finger"/><axis xyz="0 1 0"/></joint>\n<gazebo reference="arm"/>\n</robot>\n' >"$tmp/leaf.urdf"
+lenient=$("$robodyn" info "$tmp/leaf.urdf" --json 2>/dev/null)
+grep -q "joint 'knuckle'" <<<"$(json_get .warnings <<<"$lenient")" || fail "singular joint warning in info --json"
+grep -q 'leaf.urdf:5: <gazebo' <<<"$(json_get .warnings <<<"$lenient")" || fail "gazebo warning with file:line"
+[[ $(json_get .timings.forward_dynamics_aba_us <<<"$lenient") == null ]] || fail "no ABA timing for a singular model"
+expect_error "joint 'knuckle'" "$robodyn" info "$tmp/leaf.urdf" --strict --timing-samples 0
+echo '{}' >"$tmp/zero.json"
+expect_error "forward_dynamics_aba: joint 'knuckle'" "$robodyn" dynamics "$tmp/leaf.urdf" --state "$tmp/zero.json"
+expect_error "joint 'knuckle'" "$robodyn" dynamics "$tmp/leaf.urdf" --state "$tmp/zero.json" --strict
+# --package-path: a package:// mesh found there is no warning; without it, the warning names the variable.
+mkdir -p "$tmp/pkgs/shapes/meshes" && printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >"$tmp/pkgs/shapes/meshes/t.obj"
+printf '<robot name="m">\n<link name="a"><visual><geometry><mesh filename="package://shapes/meshes/t.obj"/></geometry></visual></link>\n</robot>\n' >"$tmp/mesh.urdf"
+nomesh=$(ROBODYN_PACKAGE_PATH= "$robodyn" info "$tmp/mesh.urdf" --json --timing-samples 0 2>/dev/null)
+grep -q 'ROBODYN_PACKAGE_PATH' <<<"$(json_get .warnings <<<"$nomesh")" || fail "mesh-not-found warning names ROBODYN_PACKAGE_PATH"
+found=$("$robodyn" info "$tmp/mesh.urdf" --json --timing-samples 0 --package-path "$tmp/pkgs")
+[[ $(json_get .warnings.length <<<"$found") == 0 ]] || fail "--package-path finds the mesh: $(json_get .warnings <<<"$found")"
+found_env=$(ROBODYN_PACKAGE_PATH="$tmp/pkgs" "$robodyn" info "$tmp/mesh.urdf" --json --timing-samples 0)
+[[ $(json_get .warnings.length <<<"$found_env") == 0 ]] || fail "ROBODYN_PACKAGE_PATH finds the mesh"
+expect_error 'package-path' "$robodyn" info "$tmp/mesh.urdf" --package-path "$tmp/no_such_dir"
 # convert: merged Atlas written and read back has the same coordinates.
 "$robodyn" convert "$models/atlas/atlas.urdf" "$tmp/atlas_merged.urdf" --merge-fixed-joints >/dev/null
 again=$("$robodyn" info "$tmp/atlas_merged.urdf" --floating --json --timing-samples 0)

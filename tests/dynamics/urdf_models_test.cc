@@ -88,16 +88,15 @@ TEST(UrdfMechanism, PhysicallyInvalidInertiaNamesLinkAndLine) {
   <joint name="j" type="revolute"><parent link="base"/><child link="arm"/></joint>
 </robot>)";
   try {
-    mechanism_from_urdf_document(parse_urdf_string(xml, "bad.urdf"));
+    mechanism_from_urdf_document(parse_urdf_string(xml, "bad.urdf"), {.strict = true});
     FAIL() << "expected an error";
   } catch (const UrdfError& e) {
     EXPECT_EQ(e.line(), 4);
     EXPECT_NE(std::string(e.what()).find("bad.urdf:4: <link name=\"arm\">"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("triangle inequality"), std::string::npos) << e.what();
   }
-  // Lenient mode loads it with a warning.
-  const Mechanism m = mechanism_from_urdf_document(parse_urdf_string(xml, "bad.urdf"),
-                                                   {.strict_inertia = false});
+  // Lenient mode (the default) loads it with a warning.
+  const Mechanism m = mechanism_from_urdf_document(parse_urdf_string(xml, "bad.urdf"));
   ASSERT_EQ(m.warnings().size(), 1u);
 }
 
@@ -112,10 +111,11 @@ TEST(UrdfMechanism, MasslessLinkOnFixedJointLoads) {
   const Mechanism m = mechanism_from_urdf_document(parse_urdf_string(xml, "ok.urdf"));
   EXPECT_EQ(m.nv(), 1);
   EXPECT_EQ(m.frame(m.find_frame("tool_point")).X_BF.p.z(), 1.0);
-  // A massless link on a moving joint is an error.
+  // A massless leaf on a moving joint is singular: an error with strict, else a warning.
   const std::string bad = R"(<robot name="r"><link name="base"/><link name="arm"/>
   <joint name="j" type="revolute"><parent link="base"/><child link="arm"/></joint></robot>)";
-  EXPECT_THROW(mechanism_from_urdf_document(parse_urdf_string(bad, "bad.urdf")), UrdfError);
+  EXPECT_THROW(mechanism_from_urdf_document(parse_urdf_string(bad, "bad.urdf"), {.strict = true}), UrdfError);
+  EXPECT_EQ(mechanism_from_urdf_document(parse_urdf_string(bad, "bad.urdf")).warnings().size(), 1u);
 }
 
 TEST(Lookup, UnknownNamesListClosest) {

@@ -72,10 +72,10 @@ TEST(MechanismBuilder, ReportsStructuralErrorsByName) {
     MechanismBuilder b;
     const BodyId a = b.add_body("a", SpatialInertia<double>::from_com(-1.0, Vec3<double>::Zero(), Mat3<double>::Identity()));
     b.add_joint(joint("j", JointType::revolute, 0, a));
-    EXPECT_NE(error_of(b).find("body 'a' (moved by joint 'j'): mass -1 is not positive"), std::string::npos);
+    EXPECT_NE(error_of(b).find("body 'a' (moved by joint 'j'): mass -1 is negative"), std::string::npos);
     BuildOptions lenient;
     lenient.strict_inertia = false;
-    EXPECT_EQ(b.build(lenient).warnings().size(), 1u);
+    EXPECT_GE(b.build(lenient).warnings().size(), 1u);
   }
 }
 

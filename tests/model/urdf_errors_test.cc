@@ -186,100 +186,35 @@ TEST(UrdfErrors, UnknownJointType) {
                     "continuous, prismatic, fixed");
 }
 
-// A one-link robot whose inertial origin has the given xyz attribute.
+// A two-link robot whose joint origin has the given xyz attribute (line 5).
 std::string with_origin_xyz(const std::string& xyz) {
   return R"(<robot name="r">
-  <link name="a">
-    <inertial>
-      <origin xyz=")" + xyz + R"("/>
-      <mass value="1"/>
-      <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/>
-    </inertial>
-  </link>
+  <link name="a"/>
+  <link name="b"/>
+  <joint name="j" type="fixed"><parent link="a"/><child link="b"/>
+    <origin xyz=")" + xyz + R"("/>
+  </joint>
 </robot>)";
 }
 
 TEST(UrdfErrors, MalformedNumbers) {
-  const std::string where = "bad.urdf:4: <origin> in <link name=\"a\">: attribute xyz=";
-  expect_failure(with_origin_xyz("1.0.2 0 0"), 4, where + "\"1.0.2 0 0\": \"1.0.2\" is not a number; expected 3 finite numbers");
-  expect_failure(with_origin_xyz("1 0"), 4, where + "\"1 0\" has 2 values; expected 3 finite numbers");
-  expect_failure(with_origin_xyz("1 0 0 0"), 4, where + "\"1 0 0 0\" has 4 values; expected 3 finite numbers");
-  expect_failure(with_origin_xyz("0 nan 0"), 4, where + "\"0 nan 0\": \"nan\" is not finite; expected 3 finite numbers");
-  expect_failure(with_origin_xyz("0 0 -inf"), 4, where + "\"0 0 -inf\": \"-inf\" is not finite; expected 3 finite numbers");
-  expect_failure(with_origin_xyz("1e999 0 0"), 4, where + "\"1e999 0 0\": \"1e999\" is out of range; expected 3 finite numbers");
-  expect_failure(with_origin_xyz("0x1 0 0"), 4, where + "\"0x1 0 0\": \"0x1\" is not a number; expected 3 finite numbers");
-  expect_failure(with_origin_xyz("1,0,0"), 4, where + "\"1,0,0\" has 1 value; expected 3 finite numbers");
-  expect_failure(with_origin_xyz("+-1 0 0"), 4, where + "\"+-1 0 0\": \"+-1\" is not a number; expected 3 finite numbers");
+  const std::string where = "bad.urdf:5: <origin> in <joint name=\"j\">: attribute xyz=";
+  expect_failure(with_origin_xyz("1.0.2 0 0"), 5, where + "\"1.0.2 0 0\": \"1.0.2\" is not a number; expected 3 finite numbers");
+  expect_failure(with_origin_xyz("1 0"), 5, where + "\"1 0\" has 2 values; expected 3 finite numbers");
+  expect_failure(with_origin_xyz("1 0 0 0"), 5, where + "\"1 0 0 0\" has 4 values; expected 3 finite numbers");
+  expect_failure(with_origin_xyz("0 nan 0"), 5, where + "\"0 nan 0\": \"nan\" is not finite; expected 3 finite numbers");
+  expect_failure(with_origin_xyz("0 0 -inf"), 5, where + "\"0 0 -inf\": \"-inf\" is not finite; expected 3 finite numbers");
+  expect_failure(with_origin_xyz("1e999 0 0"), 5, where + "\"1e999 0 0\": \"1e999\" is out of range; expected 3 finite numbers");
+  expect_failure(with_origin_xyz("0x1 0 0"), 5, where + "\"0x1 0 0\": \"0x1\" is not a number; expected 3 finite numbers");
+  expect_failure(with_origin_xyz("1,0,0"), 5, where + "\"1,0,0\" has 1 value; expected 3 finite numbers");
+  expect_failure(with_origin_xyz("+-1 0 0"), 5, where + "\"+-1 0 0\": \"+-1\" is not a number; expected 3 finite numbers");
   // Accepted spellings: leading '+', '.5', exponents, extra whitespace.
   const UrdfDocument ok = parse_urdf_string(with_origin_xyz(" +1  .5\t-2e-1 "), "ok.urdf");
-  EXPECT_EQ(ok.links[0].inertial->origin.xyz, Eigen::Vector3d(1, 0.5, -0.2));
-  expect_failure(R"(<robot name="r">
-  <link name="a">
-    <inertial>
-      <mass value=""/>
-      <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/>
-    </inertial>
-  </link>
-</robot>)",
-                 4, "bad.urdf:4: <mass> in <link name=\"a\">: attribute value=\"\" has 0 values; expected a finite number");
+  EXPECT_EQ(ok.joints[0].origin.xyz, Eigen::Vector3d(1, 0.5, -0.2));
 }
 
-TEST(UrdfErrors, NegativeMass) {
-  expect_failure(R"(<robot name="r">
-  <link name="a">
-    <inertial>
-      <mass value="-0.5"/>
-      <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/>
-    </inertial>
-  </link>
-</robot>)",
-                 4, "bad.urdf:4: <mass> in <link name=\"a\">: negative mass \"-0.5\"; expected mass ≥ 0 kg");
-}
-
-TEST(UrdfErrors, ZeroAxis) {
-  expect_failure(R"(<robot name="r">
-  <link name="a"/>
-  <link name="b"/>
-  <joint name="slide" type="prismatic">
-    <parent link="a"/>
-    <child link="b"/>
-    <axis xyz="0 0 0"/>
-  </joint>
-</robot>)",
-                 7, "bad.urdf:7: <axis> in <joint name=\"slide\">: zero axis \"0 0 0\"; expected a non-zero direction "
-                    "(it is normalized)");
-}
-
-TEST(UrdfErrors, UnknownGeometry) {
-  expect_failure(R"(<robot name="r">
-  <link name="a">
-    <collision>
-      <geometry>
-        <capsule radius="0.1" length="0.5"/>
-      </geometry>
-    </collision>
-  </link>
-</robot>)",
-                 5, "bad.urdf:5: <capsule> in <link name=\"a\">: unknown geometry <capsule>; expected one of <box>, "
-                    "<cylinder>, <sphere>, <mesh>");
-  expect_failure(R"(<robot name="r">
-  <link name="a">
-    <visual>
-      <geometry/>
-    </visual>
-  </link>
-</robot>)",
-                 4, "bad.urdf:4: <geometry> in <link name=\"a\">: empty <geometry>; expected one of <box>, <cylinder>, "
-                    "<sphere>, <mesh>");
-  expect_failure(R"(<robot name="r">
-  <link name="a">
-    <visual>
-      <geometry><sphere radius="-1"/></geometry>
-    </visual>
-  </link>
-</robot>)",
-                 4, "bad.urdf:4: <sphere> in <link name=\"a\">: negative radius \"-1\"; expected radius ≥ 0 m");
-}
+// Negative masses, zero axes and unknown or bad geometry are warnings, as urdfdom reads them:
+// urdf_leniency_test.cc.
 
 TEST(UrdfErrors, UnreadableFile) {
   const std::string missing = "no/such/dir/robot.urdf";

@@ -139,9 +139,11 @@ TEST(UrdfParser, MaterialsResolveByNameWhereverDefined) {
                            "first definition is used");
   EXPECT_EQ(d.warnings[1], "t.urdf:6: <material name=\"nowhere\">: material \"nowhere\" has no <color> or <texture> and "
                            "is not defined elsewhere; the visual has no colour");
-  EXPECT_EQ(error_of(R"(<robot name="r"><material name="m"><color rgba="1 1 2 1"/></material><link name="a"/></robot>)"),
-            "t.urdf:1: <color> in <material name=\"m\">: attribute rgba has component 2.000000; expected 4 numbers in "
-            "[0, 1]");
+  // A bad colour is ignored, as urdfdom ignores it.
+  EXPECT_EQ(parse(R"(<robot name="r"><material name="m"><color rgba="1 1 2 1"/></material><link name="a"/></robot>)")
+                .warnings,
+            std::vector<std::string>{"t.urdf:1: <color> in <material name=\"m\">: attribute rgba has component 2.000000; "
+                                     "expected 4 numbers in [0, 1] (the colour is ignored, as urdfdom does)"});
 }
 
 TEST(UrdfParser, UnsupportedElementsAreWarningsCountedPerName) {
@@ -192,14 +194,6 @@ TEST(UrdfParser, FurtherChecks) {
   <link name="a"/>
   <link name="b"/>
 )";
-  EXPECT_EQ(error_of(two_links + R"(  <joint name="j" type="revolute"><parent link="a"/><child link="b"/>
-    <limit lower="1" upper="-1"/></joint>
-</robot>)"),
-            "t.urdf:5: <limit> in <joint name=\"j\">: lower \"1\" is above upper \"-1\"; expected lower ≤ upper");
-  EXPECT_EQ(error_of(two_links + R"(  <joint name="j" type="revolute"><parent link="a"/><child link="b"/>
-    <dynamics damping="-1"/></joint>
-</robot>)"),
-            "t.urdf:5: <dynamics> in <joint name=\"j\">: negative damping or friction; expected damping ≥ 0 and friction ≥ 0");
   EXPECT_EQ(error_of(two_links + R"(  <joint name="j" type="fixed"><parent link="a"/><child link="b"/>
     <origin xyz="0 0 0"/><origin xyz="1 0 0"/></joint>
 </robot>)"),
@@ -212,12 +206,7 @@ TEST(UrdfParser, FurtherChecks) {
   <loop_joint name="j" type="revolute"><link1 link="a"/><link2 link="b"/></loop_joint>
 </robot>)"),
             "t.urdf:5: <loop_joint name=\"j\">: duplicate joint name \"j\" (first on line 4); expected unique joint names");
-  EXPECT_EQ(error_of(R"(<robot name="r"><link name="a"><inertial><mass value="1"/></inertial></link></robot>)"),
-            "t.urdf:1: <inertial> in <link name=\"a\">: missing <inertia>; expected one <inertia> inside <inertial>");
-  EXPECT_EQ(error_of(R"(<robot name="r"><link name="a"><visual><geometry><box size="1 1 1"/><sphere radius="1"/>
-  </geometry></visual></link></robot>)"),
-            "t.urdf:1: <sphere> in <link name=\"a\">: a second shape in <geometry> (<box> on line 1); expected exactly "
-            "one shape");
+  // (What urdfdom accepts but robodyn used to refuse is in urdf_leniency_test.cc.)
   // A mimic of an unknown joint is kept, with a warning.
   const UrdfDocument d = parse(two_links + R"(  <joint name="j" type="revolute"><parent link="a"/><child link="b"/>
     <mimic joint="ghost"/></joint>

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/robodyn/command_registry.h"
+#include "apps/robodyn/model_options.h"
 #include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/model/urdf_writer.h"
 
@@ -14,6 +15,7 @@ namespace {
 struct ConvertOptions {
   std::string input, output;
   bool merge_fixed = false, floating = false, json = false;
+  robodyn::cli::ModelReadOptions model;
 };
 
 void setup_convert(CLI::App& app) {
@@ -24,12 +26,13 @@ void setup_convert(CLI::App& app) {
   cmd->add_flag("--merge-fixed-joints", o.merge_fixed, "Merge fixed joints into their parents");
   cmd->add_flag("--floating", o.floating, "Write the root's floating joint from a 'world' link");
   cmd->add_flag("--json", o.json, "Print one JSON document");
+  robodyn::cli::add_model_read_options(cmd, o.model);
   cmd->callback([] {
     // Read with a floating root so the root link stays a body (never merged into the
     // world); unless --floating, the writer leaves that reader-made root joint out, as the
     // original file had it.
     const robodyn::Mechanism m =
-        robodyn::mechanism_from_urdf(o.input, {.floating = true, .merge_fixed_joints = o.merge_fixed});
+        robodyn::mechanism_from_urdf(o.input, o.model.urdf(/*floating=*/true, o.merge_fixed));
     robodyn::write_urdf(m, o.output, {.include_root_joint = o.floating});
     if (o.json) {
       std::cout << nlohmann::json{{"input", o.input}, {"output", o.output}, {"bodies", m.num_bodies()},

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/robodyn/command_registry.h"
+#include "apps/robodyn/model_options.h"
 #include "robodyn/common/error.h"
 #include "robodyn/dynamics/dynamics.h"
 #include "robodyn/dynamics/loop_constraints.h"
@@ -25,6 +26,7 @@ using json = nlohmann::json;
 struct DynamicsOptions {
   std::string urdf, state_file;
   bool floating = false, json = false, close_loops = false, no_baumgarte = false;
+  cli::ModelReadOptions model;
 };
 
 json matrix_json(const MatX<double>& M) {
@@ -40,7 +42,7 @@ json matrix_json(const MatX<double>& M) {
 json vector_json(const VecX<double>& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 
 void run_dynamics(const DynamicsOptions& o) {
-  const Mechanism m = mechanism_from_urdf(o.urdf, {.floating = o.floating});
+  const Mechanism m = mechanism_from_urdf(o.urdf, o.model.urdf(o.floating));
   const StateFileContents input = read_state_file(o.state_file, m);
   MechanismState<double> state(m);
   const VecX<double>& q = input.q;
@@ -137,6 +139,7 @@ void setup_dynamics(CLI::App& app) {
   cmd->add_flag("--close-loops", o.close_loops, "Project q onto the loop constraints first");
   cmd->add_flag("--no-baumgarte", o.no_baumgarte, "Constrained dynamics without Baumgarte stabilization");
   cmd->add_flag("--json", o.json, "Print one JSON document");
+  cli::add_model_read_options(cmd, o.model);
   cmd->callback([] { run_dynamics(o); });
 }
 

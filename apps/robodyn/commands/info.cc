@@ -9,6 +9,7 @@
 #include <random>
 
 #include "apps/robodyn/command_registry.h"
+#include "apps/robodyn/model_options.h"
 #include "robodyn/dynamics/dynamics.h"
 #include "robodyn/dynamics/loop_constraints.h"
 #include "robodyn/model/urdf_mechanism.h"
@@ -25,6 +26,7 @@ struct InfoOptions {
   bool json = false;
   bool close_loops = false;
   int timing_samples = 2000;
+  cli::ModelReadOptions model;
 };
 
 // Median over batches of the time per call [µs]; each call starts from a new random state.
@@ -64,20 +66,21 @@ json dynamics_timings(const Mechanism& m, MechanismState<double>& state, int sam
   timings["mass_matrix_us"] = median_us(state, samples, [&] { mass_matrix(state, result.mass_matrix); });
   timings["dynamics_bias_us"] = median_us(state, samples, [&] { dynamics_bias(state, result, out); });
   timings["inverse_dynamics_us"] = median_us(state, samples, [&] { inverse_dynamics(state, result, tau, out); });
-  timings["forward_dynamics_aba_us"] = median_us(state, samples, [&] { forward_dynamics_aba(state, result, tau); });
-  if (!m.loop_joints().empty()) {
-    ConstrainedDynamicsWorkspace<double> w(m);
-    timings["constrained_forward_dynamics_us"] =
-        median_us(state, samples, [&] { constrained_forward_dynamics(state, result, tau, w); });
+  try {  // a singular model (listed in its warnings) has no forward dynamics to time
+    timings["forward_dynamics_aba_us"] = median_us(state, samples, [&] { forward_dynamics_aba(state, result, tau); });
+    if (!m.loop_joints().empty()) {
+      ConstrainedDynamicsWorkspace<double> w(m);
+      timings["constrained_forward_dynamics_us"] =
+          median_us(state, samples, [&] { constrained_forward_dynamics(state, result, tau, w); });
+    }
+  } catch (const Error&) {
+    timings["forward_dynamics_aba_us"] = nullptr;
   }
   return timings;
 }
 
 void run_info(const InfoOptions& o) {
-  UrdfMechanismOptions options;
-  options.floating = o.floating;
-  options.merge_fixed_joints = !o.keep_fixed;
-  const Mechanism m = mechanism_from_urdf(o.urdf, options);
+  const Mechanism m = mechanism_from_urdf(o.urdf, o.model.urdf(o.floating, !o.keep_fixed));
   MechanismState<double> state(m);
   const Vec3<double> com = center_of_mass(state);
   const json timings = dynamics_timings(m, state, o.timing_samples);
@@ -145,7 +148,9 @@ void run_info(const InfoOptions& o) {
     std::cout << "\n  timings: skipped (--timing-samples 0)\n";
   } else {
     std::cout << "\n  timings (median per call, new random state each call):\n";
-    for (auto& [k, v] : timings.items()) std::cout << "    " << std::setw(34) << k << v.get<double>() << "\n";
+    for (auto& [k, v] : timings.items())
+      std::cout << "    " << std::setw(34) << k << (v.is_null() ? std::string("singular model") : std::to_string(v.get<double>()))
+                << "\n";
   }
   for (const auto& w : m.warnings()) std::cerr << "warning: " << w << "\n";
 }
@@ -160,6 +165,7 @@ void setup_info(CLI::App& app) {
   cmd->add_flag("--close-loops", o.close_loops,
                  "Project the zero configuration onto the loop constraints and report the residual");
   cmd->add_flag("--json", o.json, "Print one JSON document");
+  cli::add_model_read_options(cmd, o.model);
   cmd->callback([] { run_info(o); });
 }
 

@@ -12,6 +12,7 @@
 
 #include "apps/robodyn/command_registry.h"
 #include "apps/robodyn/exit_codes.h"
+#include "apps/robodyn/model_options.h"
 #include "apps/robodyn/option_validators.h"
 #include "robodyn/common/interrupt.h"
 #include "robodyn/dynamics/momentum.h"
@@ -28,6 +29,7 @@ using json = nlohmann::json;
 
 struct SimulateOptions {
   std::string urdf;
+  cli::ModelReadOptions model;
   double duration = 10.0;
   double dt = 3e-3;
   std::string integrator = "rk4";
@@ -49,7 +51,7 @@ double energy(MechanismState<double>& s) { return kinetic_energy(s) + gravitatio
 
 void run_simulate(const SimulateOptions& o) {
   const bool floating = o.floating || o.ground;
-  const Mechanism m = mechanism_from_urdf(o.urdf, {.floating = floating});
+  const Mechanism m = mechanism_from_urdf(o.urdf, o.model.urdf(floating));
   std::optional<SoftContact> contact;
   if (o.ground) {
     auto points = contact_points_from_collisions(m);
@@ -177,6 +179,7 @@ void setup_simulate(CLI::App& app) {
   static SimulateOptions o;
   auto* cmd = app.add_subcommand("simulate", "Simulate a robot with soft ground contact and an optional PD hold");
   cmd->add_option("urdf", o.urdf, "URDF file")->required()->check(CLI::ExistingFile);
+  cli::add_model_read_options(cmd, o.model);
   cmd->add_option("--duration", o.duration, "Simulated time [s]")->check(cli::duration_seconds());
   cmd->add_option("--dt", o.dt, "Step [s] (first trial step for dopri5)")->check(cli::positive_up_to(1.0, "s"));
   cmd->add_option("--integrator", o.integrator, "rk4, mk4 (Munthe-Kaas RK4), dopri5 (adaptive) or ros2 (stiff Rosenbrock)");

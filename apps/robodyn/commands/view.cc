@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "apps/robodyn/command_registry.h"
+#include "apps/robodyn/model_options.h"
 #include "apps/robodyn/option_validators.h"
 #include "robodyn/common/interrupt.h"
 #include "robodyn/dynamics/mechanism_state.h"
@@ -28,10 +29,11 @@ struct ViewOptions {
   bool floating = false, json = false;
   double height = 0.85, duration = -1.0;
   std::vector<std::string> allow_origin;
+  robodyn::cli::ModelReadOptions model;
 };
 
 void run_view(const ViewOptions& o) {
-  const robodyn::Mechanism m = robodyn::mechanism_from_urdf(o.urdf, {.floating = o.floating});
+  const robodyn::Mechanism m = robodyn::mechanism_from_urdf(o.urdf, o.model.urdf(o.floating));
   robodyn::MechanismState<double> state(m);
   // Atlas (joints named as AtlasRobot.jl's) gets its nominal stance; other robots stay at zero.
   if (robodyn::set_atlas_nominal_configuration(state) == 0) state.set_zero();
@@ -91,6 +93,7 @@ void setup_view(CLI::App& app) {
   static ViewOptions o;
   auto* cmd = app.add_subcommand("view", "Show a URDF model in the browser viewer, with joint sliders");
   cmd->add_option("urdf", o.urdf, "URDF file")->required();
+  robodyn::cli::add_model_read_options(cmd, o.model);
   cmd->add_option("--port", o.port, "Port (default: first free from 7000; 0: any free port)")->check(robodyn::cli::tcp_port(true));
   cmd->add_option("--host", o.host, "Interface to bind (default 127.0.0.1: this machine only)");
   cmd->add_option("--allow-origin", o.allow_origin,

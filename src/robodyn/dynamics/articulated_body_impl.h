@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 
 #include "robodyn/dynamics/forward_dynamics.h"
+#include "robodyn/dynamics/singular_joint.h"
 
 namespace robodyn {
 namespace detail {
@@ -10,9 +11,10 @@ namespace detail {
 // Pass-2 step of the articulated-body algorithm for a joint with N velocity coordinates,
 // N fixed at compile time (1, 3 or 6) so that every block has a fixed size and nothing
 // allocates: U = IA S, D = Sᵀ U, u = τ − Sᵀ p, and for a non-root body the articulated
-// inertia and bias force handed to the parent.
+// inertia and bias force handed to the parent. Returns false (and writes nothing) when D is
+// not positive definite: the caller throws naming the joint.
 template <typename T, int N>
-void aba_backward_joint(const Mat6X<T>& S, int v0, const VecX<T>& tau, const Mat6<T>& IA,
+[[nodiscard]] bool aba_backward_joint(const Mat6X<T>& S, int v0, const VecX<T>& tau, const Mat6<T>& IA,
                         const Vec6<T>& p, const Vec6<T>& c, bool has_parent, DynamicsResult<T>& r,
                         int block, Mat6<T>& Ia, Vec6<T>& pa) {
   using MatN = Eigen::Matrix<T, N, N>;
@@ -22,10 +24,18 @@ void aba_backward_joint(const Mat6X<T>& S, int v0, const VecX<T>& tau, const Mat
   r.U.template middleCols<N>(v0) = U;
   const MatN D = Sj.transpose() * U;
   MatN Dinv;
+  const T scale = IA.trace();  // kg + kg m²: a size of the articulated inertia, 0 if massless
   if constexpr (N == 1) {
+    if (!is_positive_pivot(D(0, 0), scale)) return false;
     Dinv(0, 0) = T(1) / D(0, 0);
   } else {
-    Dinv = D.llt().solve(MatN::Identity());
+    const Eigen::LLT<MatN> llt(D);
+    if (llt.info() != Eigen::Success) return false;
+    for (int i = 0; i < N; ++i) {
+      const T l = llt.matrixL()(i, i);
+      if (!is_positive_pivot(T(l * l), scale)) return false;
+    }
+    Dinv = llt.solve(MatN::Identity());
   }
   r.D_inv.template block<N, N>(0, 6 * block) = Dinv;
   const Eigen::Matrix<T, N, 1> u = tau.template segment<N>(v0) - Sj.transpose() * p;
@@ -38,6 +48,7 @@ void aba_backward_joint(const Mat6X<T>& S, int v0, const VecX<T>& tau, const Mat
     pa.noalias() += Ia * c;
     pa.noalias() += UD * u;
   }
+  return true;
 }
 
 // Pass-3 step: v̇_j = D⁻¹ (u − Uᵀ a'), a = a' + S v̇_j.
@@ -82,16 +93,18 @@ void forward_dynamics_aba(MechanismState<T>& state, DynamicsResult<T>& result, c
     const Vec6<T> c = joint_bias[b].vector();
     Mat6<T> Ia;
     Vec6<T> pa;
+    bool ok = true;
     switch (nv_of[b]) {
       case 0:  // a fixed joint: the body moves with its parent
         Ia = IA[b];
         pa = p + Ia * c;
         break;
-      case 1: detail::aba_backward_joint<T, 1>(S, v_index[b], tau, IA[b], p, c, has_parent, result, b - 1, Ia, pa); break;
-      case 3: detail::aba_backward_joint<T, 3>(S, v_index[b], tau, IA[b], p, c, has_parent, result, b - 1, Ia, pa); break;
-      case 6: detail::aba_backward_joint<T, 6>(S, v_index[b], tau, IA[b], p, c, has_parent, result, b - 1, Ia, pa); break;
+      case 1: ok = detail::aba_backward_joint<T, 1>(S, v_index[b], tau, IA[b], p, c, has_parent, result, b - 1, Ia, pa); break;
+      case 3: ok = detail::aba_backward_joint<T, 3>(S, v_index[b], tau, IA[b], p, c, has_parent, result, b - 1, Ia, pa); break;
+      case 6: ok = detail::aba_backward_joint<T, 6>(S, v_index[b], tau, IA[b], p, c, has_parent, result, b - 1, Ia, pa); break;
       default: assert(false && "joint with an unsupported number of velocity coordinates");
     }
+    if (!ok) throw_singular_joint(m, b, "forward_dynamics_aba");
     if (has_parent) {
       IA[parent] += Ia;
       pA[parent] += Force<T>(pa);

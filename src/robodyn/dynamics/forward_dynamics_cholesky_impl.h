@@ -14,7 +14,7 @@ void forward_dynamics_cholesky(MechanismState<T>& state, DynamicsResult<T>& resu
   result.factor = result.mass_matrix;
   const int* ancestors = m.dof_ancestors().data();
   const int* offsets = m.dof_ancestor_offsets().data();
-  tree_ltdl_factor(result.factor, ancestors, offsets);
+  if (const int k = tree_ltdl_factor(result.factor, ancestors, offsets); k >= 0) throw_singular_coordinate(m, k, "forward_dynamics_cholesky");
   result.vdot = tau - result.bias;
   tree_ltdl_solve(result.factor, ancestors, offsets, result.vdot.data());
 }

@@ -166,7 +166,7 @@ void forward_dynamics_derivatives(MechanismState<T>& state, const VecX<T>& tau, 
   out.dvdot_dtau.setIdentity();
   detail::rnea_derivatives_velocity_terms(state, id, out.factor, &out.dvdot_dv);     // M, ∂τ/∂v
   detail::rnea_derivatives_acceleration_terms<T>(state, nullptr, id, external, false);  // c
-  tree_ltdl_factor(out.factor, ancestors, offsets);
+  if (const int k = tree_ltdl_factor(out.factor, ancestors, offsets); k >= 0) throw_singular_coordinate(m, k, "forward_dynamics_derivatives");
   out.vdot = tau - id.tau;
   tree_ltdl_solve(out.factor, ancestors, offsets, out.vdot.data());
   detail::rnea_derivatives_acceleration_terms(state, out.vdot.data(), id, external, true, &out.dvdot_dq);

@@ -159,7 +159,7 @@ void constrained_forward_dynamics(MechanismState<T>& state, DynamicsResult<T>& r
   const int* off = m.dof_ancestor_offsets().data();
   mass_matrix_and_bias(state, result, external);
   result.factor = result.mass_matrix;
-  tree_ltdl_factor(result.factor, anc, off);
+  if (const int k = tree_ltdl_factor(result.factor, anc, off); k >= 0) throw_singular_coordinate(m, k, "constrained_forward_dynamics");
   w.free_vdot = tau - result.bias;
   tree_ltdl_solve(result.factor, anc, off, w.free_vdot.data());
   loop_constraints(state, w);

@@ -11,17 +11,26 @@
 // (Mechanism::dof_ancestors, k first) replace pointer chasing through parent indices.
 #pragma once
 
+#include <algorithm>
+
+#include "robodyn/dynamics/singular_joint.h"
 #include "robodyn/spatial/types.h"
 
 namespace robodyn {
 
-/// In place: H (a copy of the symmetric M) becomes the factor described above.
+/// In place: H (a copy of the symmetric M) becomes the factor described above. Returns −1, or
+/// the coordinate k whose pivot D_k is not positive (M singular or indefinite; H is then
+/// partly factored and must not be solved with — callers throw throw_singular_coordinate).
 template <typename T>
-void tree_ltdl_factor(MatX<T>& H, const int* ancestors, const int* offsets) {
+[[nodiscard]] int tree_ltdl_factor(MatX<T>& H, const int* ancestors, const int* offsets) {
   const int n = static_cast<int>(H.rows());
   T* h = H.data();
+  // Pivots are compared with the largest diagonal entry of M (a zero one is exactly singular).
+  T scale = T(0);
+  for (int k = 0; k < n; ++k) scale = std::max(scale, h[static_cast<std::ptrdiff_t>(k) * n + k]);
   for (int k = n - 1; k >= 0; --k) {
     T* col_k = h + static_cast<std::ptrdiff_t>(k) * n;
+    if (!is_positive_pivot(col_k[k], scale)) return k;
     const T inv_dk = T(1) / col_k[k];
     const int* end = ancestors + offsets[k + 1];
     for (const int* p = ancestors + offsets[k] + 1; p < end; ++p) {
@@ -32,6 +41,7 @@ void tree_ltdl_factor(MatX<T>& H, const int* ancestors, const int* offsets) {
       col_k[i] = a;
     }
   }
+  return -1;
 }
 
 /// In place: x ← M⁻¹ x with the factor from tree_ltdl_factor.

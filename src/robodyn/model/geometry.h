@@ -13,12 +13,13 @@ namespace robodyn {
 struct BoxGeometry { Vec3<double> size = Vec3<double>::Ones(); };     ///< full side lengths [m]
 struct SphereGeometry { double radius = 0.0; };                       ///< [m]
 struct CylinderGeometry { double radius = 0.0, length = 0.0; };       ///< axis along z [m]
+struct CapsuleGeometry { double radius = 0.0, length = 0.0; };        ///< axis along z; length without the caps [m]
 struct MeshGeometry {
   std::string filename;   ///< as written in the model
   std::string path;       ///< resolved file, empty when not found
   Vec3<double> scale = Vec3<double>::Ones();
 };
-using Geometry = std::variant<BoxGeometry, SphereGeometry, CylinderGeometry, MeshGeometry>;
+using Geometry = std::variant<BoxGeometry, SphereGeometry, CylinderGeometry, MeshGeometry, CapsuleGeometry>;
 
 struct Visual {
   std::string name;

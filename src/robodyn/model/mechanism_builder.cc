@@ -1,13 +1,13 @@
 // Validation, fixed-joint merging and flattening of a mechanism description.
 #include "robodyn/model/mechanism_builder.h"
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
 #include <sstream>
 #include <unordered_map>
 
 #include "robodyn/common/error.h"
+#include "robodyn/model/mechanism_physics.h"
 #include "robodyn/model/name_lookup.h"
 
 namespace robodyn {
@@ -16,13 +16,6 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 bool finite(const Transform<double>& X) { return X.R.allFinite() && X.p.allFinite(); }
-
-std::string fmt(double x) {
-  std::ostringstream os;
-  os.precision(6);
-  os << x;
-  return os.str();
-}
 
 // In-plane axes of a planar joint with unit normal n: the rotation taking ẑ to n applied to
 // x̂ and ŷ (so that e_x × e_y = n).
@@ -97,21 +90,6 @@ Mat6<double> motion_subspace(const Joint& j) {
 
 }  // namespace
 
-std::string inertia_problem(const SpatialInertia<double>& inertia) {
-  if (!std::isfinite(inertia.mass) || !inertia.h.allFinite() || !inertia.I.allFinite())
-    return "non-finite inertia";
-  if (!(inertia.mass > 0)) return "mass " + fmt(inertia.mass) + " is not positive";
-  const Mat3<double> Ic = inertia.inertia_about_com();
-  if ((Ic - Ic.transpose()).norm() > 1e-9 * (1 + Ic.norm())) return "inertia is not symmetric";
-  const Vec3<double> e = Eigen::SelfAdjointEigenSolver<Mat3<double>>(Ic).eigenvalues();
-  const std::string moments = "principal moments about the CoM (" + fmt(e[0]) + ", " +
-                              fmt(e[1]) + ", " + fmt(e[2]) + ")";
-  if (!(e[0] > 0)) return moments + " are not all positive";
-  // Triangle inequality with a relative slack for rounding of thin rods and disks.
-  if (e[2] > (e[0] + e[1]) * (1 + 1e-9)) return moments + " violate the triangle inequality";
-  return "";
-}
-
 MechanismBuilder::MechanismBuilder(std::string name) : name_(std::move(name)) {
   bodies_.push_back(Body{"world", SpatialInertia<double>(), -1});
 }
@@ -135,6 +113,7 @@ FrameId MechanismBuilder::add_frame(const std::string& name, BodyId body,
 void MechanismBuilder::add_visual(const Visual& visual) { visuals_.push_back(visual); }
 void MechanismBuilder::add_collision(const Collision& c) { collisions_.push_back(c); }
 void MechanismBuilder::add_loop_joint(const LoopJoint& joint) { loop_joints_.push_back(joint); }
+void MechanismBuilder::add_warning(std::string warning) { warnings_.push_back(std::move(warning)); }
 
 BodyId MechanismBuilder::find_body(const std::string& name) const {
   std::vector<std::string> names;
@@ -296,24 +275,11 @@ Mechanism MechanismBuilder::build(const BuildOptions& options) const {
     m.loop_joints_.push_back(l);
   }
 
-  // --- physical validity of every moving body (after merging, docs/design.md#model-state-and-result): a body on a
-  // fixed joint moves with its parent, so its inertia is lumped into the nearest body with
-  // a moving joint before checking (this matters only when fixed joints are kept).
-  std::vector<SpatialInertia<double>> lumped(m.bodies_.size());
-  for (size_t b = 0; b < m.bodies_.size(); ++b) lumped[b] = m.bodies_[b].inertia;
-  for (size_t b = m.bodies_.size() - 1; b > 0; --b) {
-    const Joint& j = m.joints_[m.bodies_[b].joint];
-    if (j.type == JointType::fixed) lumped[j.parent] += transform(lumped[b], j.X_PJ);
-  }
-  for (size_t b = 1; b < m.bodies_.size(); ++b) {
-    if (m.joints_[m.bodies_[b].joint].type == JointType::fixed) continue;
-    const std::string problem = inertia_problem(lumped[b]);
-    if (problem.empty()) continue;
-    const std::string msg = "body '" + m.bodies_[b].name + "' (moved by joint '" +
-                            m.joints_[m.bodies_[b].joint].name + "'): " + problem +
-                            "; expected a physically valid inertia";
-    if (options.strict_inertia) throw InertiaError(msg, m.bodies_[b].name);
-    m.warnings_.push_back(msg);
+  // --- physics (after merging): admissible inertias on moving bodies, no singular joint.
+  m.warnings_ = warnings_;
+  for (PhysicsProblem& problem : physics_problems(m)) {
+    if (options.strict_inertia) throw InertiaError(problem.message, problem.body);
+    m.warnings_.push_back(std::move(problem.message));
   }
   return m;
 }

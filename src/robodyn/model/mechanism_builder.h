@@ -1,7 +1,7 @@
 // MechanismBuilder: the only way to make a Mechanism (docs/design.md#model-state-and-result, builder → validate →
 // immutable). Add bodies, joints, frames and geometry in any order, then build():
-// validation (one tree rooted at the world, unique names, physically valid inertias on
-// moving bodies), optional merging of fixed joints, and flattening into topological order.
+// validation (one tree rooted at the world, unique names, the physics checks of
+// mechanism_physics.h), optional merging of fixed joints, and flattening into topological order.
 #pragma once
 
 #include <string>
@@ -9,6 +9,7 @@
 
 #include "robodyn/common/error.h"
 #include "robodyn/model/mechanism.h"
+#include "robodyn/model/mechanism_physics.h"
 
 namespace robodyn {
 
@@ -27,7 +28,8 @@ struct BuildOptions {
   /// Lump each fixed joint's child into its parent (inertia added, the child kept as a
   /// Frame named after it with its geometry). RigidBodyDynamics.jl's default.
   bool merge_fixed_joints = true;
-  /// Physically invalid inertias on moving bodies are errors; false makes them warnings.
+  /// Physics problems (mechanism_physics.h: inadmissible inertias on moving bodies, singular
+  /// joints) are errors (InertiaError); false makes them warnings of the Mechanism.
   bool strict_inertia = true;
 };
 
@@ -45,6 +47,8 @@ class MechanismBuilder {
   void add_visual(const Visual& visual);
   void add_collision(const Collision& collision);
   void add_loop_joint(const LoopJoint& joint);
+  /// A warning carried into the built Mechanism's warnings() (e.g. from the model file).
+  void add_warning(std::string warning);
   void set_gravity(const Vec3<double>& g) { gravity_ = g; }
 
   int num_bodies() const { return static_cast<int>(bodies_.size()); }
@@ -61,12 +65,8 @@ class MechanismBuilder {
   std::vector<Visual> visuals_;
   std::vector<Collision> collisions_;
   std::vector<LoopJoint> loop_joints_;
+  std::vector<std::string> warnings_;
   Vec3<double> gravity_{0.0, 0.0, -9.81};
 };
-
-/// Why an inertia is not physical, or "" when it is: mass > 0, finite, rotational inertia
-/// about the centre of mass symmetric positive definite with principal moments satisfying
-/// the triangle inequality (each ≤ the sum of the other two).
-std::string inertia_problem(const SpatialInertia<double>& inertia);
 
 }  // namespace robodyn

@@ -2,6 +2,7 @@
 #include "robodyn/model/mechanism_draft.h"
 
 #include "robodyn/common/error.h"
+#include "robodyn/model/mechanism_physics.h"
 #include "robodyn/model/name_lookup.h"
 
 namespace robodyn {
@@ -41,7 +42,7 @@ MechanismDraft MechanismDraft::from(const Mechanism& m) {
   d.visuals = m.visuals();
   d.collisions = m.collisions();
   d.loop_joints = m.loop_joints();
-  d.strict_inertia = m.warnings().empty();
+  d.strict_inertia = physics_problems(m).empty();  // a lenient source stays lenient
   return d;
 }
 

@@ -11,6 +11,8 @@
 //     joints form one tree with a single root link (no cycles);
 //   - every number is finite; masses are ≥ 0; sizes and radii are ≥ 0; axes of joints that
 //     use them are non-zero and stored normalized; lower ≤ upper for joint limits.
+// What urdfdom accepts but these guarantees exclude is not an error: the element is read with
+// urdfdom's defaults or ignored, with a located warning (docs/models.md#leniency).
 //
 // Frames (URDF conventions, docs/design.md#conventions): every link L has a frame; a joint J with parent link P
 // and child link C has a frame J whose pose in P is the joint's `origin`; at the joint's zero
@@ -76,8 +78,15 @@ struct UrdfMesh {
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();  ///< per-axis scale applied to the mesh vertices
 };
 
-/// One of the four URDF shapes.
-using UrdfGeometry = std::variant<UrdfBox, UrdfCylinder, UrdfSphere, UrdfMesh>;
+/// `<capsule radius length/>` (not in the URDF specification, but written by many tools and
+/// read by Drake and Pinocchio): a cylinder of `length` along z with hemispherical caps.
+struct UrdfCapsule {
+  double radius = 0.0;  ///< m, ≥ 0
+  double length = 0.0;  ///< m, ≥ 0, length of the cylindrical part (caps excluded)
+};
+
+/// One of the four URDF shapes, or a capsule.
+using UrdfGeometry = std::variant<UrdfBox, UrdfCylinder, UrdfSphere, UrdfMesh, UrdfCapsule>;
 
 /// A robot-level `<material name><color rgba/><texture filename/></material>` definition, or one
 /// defined inline in a visual (inline definitions with a colour become visible to later visuals
@@ -202,6 +211,15 @@ struct UrdfDocument {
   /// each. Unsupported elements (<gazebo>, <transmission>, …) are reported once per element
   /// name with the first line and the number of occurrences.
   std::vector<std::string> warnings;
+
+  /// The warnings about physical meaning that urdfdom accepts silently (defaulted or ignored
+  /// inertias, lower > upper limits, negative damping, zero axes): also in `warnings`; the
+  /// Mechanism layer turns them into errors in strict mode (UrdfMechanismOptions::strict).
+  struct PhysicsWarning {
+    std::string message;  ///< "FILE:LINE: <element>: what; what was done instead"
+    int line = 0;
+  };
+  std::vector<PhysicsWarning> physics_warnings;
 
   /// The index of the link with this name, or none.
   std::optional<std::size_t> find_link(std::string_view name) const;

@@ -14,6 +14,7 @@ Geometry to_geometry(const UrdfGeometry& g) {
   if (const auto* box = std::get_if<UrdfBox>(&g)) return BoxGeometry{box->size};
   if (const auto* cyl = std::get_if<UrdfCylinder>(&g)) return CylinderGeometry{cyl->radius, cyl->length};
   if (const auto* sph = std::get_if<UrdfSphere>(&g)) return SphereGeometry{sph->radius};
+  if (const auto* cap = std::get_if<UrdfCapsule>(&g)) return CapsuleGeometry{cap->radius, cap->length};
   const auto& mesh = std::get<UrdfMesh>(g);
   return MeshGeometry{mesh.filename, mesh.resolved_path, mesh.scale};
 }
@@ -44,7 +45,12 @@ JointLimits to_limits(const UrdfJoint& j) {
 }  // namespace
 
 Mechanism mechanism_from_urdf_document(const UrdfDocument& doc, const UrdfMechanismOptions& options) {
+  if (options.strict && !doc.physics_warnings.empty()) {
+    const UrdfDocument::PhysicsWarning& first = doc.physics_warnings.front();
+    throw UrdfError(first.message + " (an error with strict)", doc.source, first.line);
+  }
   MechanismBuilder builder(doc.robot_name);
+  for (const std::string& warning : doc.warnings) builder.add_warning(warning);
   // Bodies in topological order so that body ids follow the tree.
   std::vector<BodyId> body_of_link(doc.links.size(), -1);
   // A root link named "world" is the world itself (the usual way to write a fixed-base
@@ -122,7 +128,7 @@ Mechanism mechanism_from_urdf_document(const UrdfDocument& doc, const UrdfMechan
   }
   BuildOptions build;
   build.merge_fixed_joints = options.merge_fixed_joints;
-  build.strict_inertia = options.strict_inertia;
+  build.strict_inertia = options.strict;
   try {
     return builder.build(build);
   } catch (const InertiaError& e) {

@@ -16,13 +16,18 @@ struct UrdfMechanismOptions {
   bool floating = false;
   /// Merge fixed joints (the merged links stay as frames with their geometry).
   bool merge_fixed_joints = true;
-  /// Physically invalid inertias of moving bodies are errors (false: warnings).
-  bool strict_inertia = true;
+  /// Physics warnings are errors: what the file says that urdfdom accepts but physics does
+  /// not (UrdfDocument::physics_warnings: defaulted or ignored inertias, lower > upper limits,
+  /// negative damping, zero axes) and the builder's physics problems (mechanism_physics.h:
+  /// inadmissible inertias, singular joints). false (the default, as urdfdom and Pinocchio):
+  /// they are warnings in Mechanism::warnings(), after the file's other warnings.
+  bool strict = false;
   UrdfParseOptions parse;
 };
 
-/// Reads `path` and builds its Mechanism. Throws UrdfError ("FILE:LINE: …") for bad input,
-/// including physically invalid inertias (pointing at the link's <inertial>).
+/// Reads `path` and builds its Mechanism. Throws UrdfError ("FILE:LINE: …") for bad input and,
+/// with `strict`, for the first physics warning (pointing at the element or the link's
+/// <inertial>). The Mechanism's warnings() hold the document's warnings, then the builder's.
 Mechanism mechanism_from_urdf(const std::string& path, const UrdfMechanismOptions& options = {});
 
 /// The same from a parsed document.

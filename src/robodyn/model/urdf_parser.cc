@@ -47,6 +47,8 @@ std::optional<UrdfJointType> joint_type_from_string(std::string_view text) {
   return std::nullopt;
 }
 
+constexpr std::string_view kShapes = "<box>, <cylinder>, <sphere>, <mesh>, <capsule>";
+
 bool uses_axis(UrdfJointType type) {
   return type != UrdfJointType::fixed && type != UrdfJointType::floating;
 }
@@ -96,7 +98,8 @@ class UrdfReader {
   UrdfDocument read_robot(const XMLElement* robot) {
     UrdfDocument document;
     document.source = context_.source();
-    document.robot_name = required_attribute(context_, robot, "name");
+    document.robot_name = required_attribute(context_, robot, "name", /*allow_empty=*/true);
+    if (document.robot_name.empty()) context_.warn(robot, "empty robot name (urdfdom accepts it); the model is unnamed");
     for (const XMLElement* e = robot->FirstChildElement("material"); e; e = e->NextSiblingElement("material")) {
       read_robot_material(e);
     }
@@ -134,6 +137,7 @@ class UrdfReader {
     }
     document.materials = std::move(robot_materials_);
     document.warnings = context_.warnings();
+    document.physics_warnings = context_.physics_warnings();
     document.warnings.insert(document.warnings.end(), warnings_at_line_.begin(), warnings_at_line_.end());
     return document;
   }
@@ -146,21 +150,44 @@ class UrdfReader {
     material.line = e->GetLineNum();
     for (const XMLElement* child = e->FirstChildElement(); child; child = child->NextSiblingElement()) {
       if (named(child, "color")) {
-        if (material.rgba) context_.fail(child, "a second <color>; expected at most one");
-        material.rgba = required_vector4(context_, child, "rgba");
-        for (int i = 0; i < 4; ++i) {
-          if ((*material.rgba)[i] < 0.0 || (*material.rgba)[i] > 1.0) {
-            context_.fail(child, "attribute rgba has component " + std::to_string((*material.rgba)[i]) +
-                                     "; expected 4 numbers in [0, 1]");
-          }
+        if (material.rgba) {
+          context_.warn(child, "a second <color>; the first is used");
+          continue;
         }
+        ignore_on_error(child, "the colour is ignored", [&] { material.rgba = read_rgba(child); });
       } else if (named(child, "texture")) {
-        material.texture_filename = required_attribute(context_, child, "filename");
+        material.texture_filename = optional_attribute(child, "filename").value_or("");
+        if (material.texture_filename.empty()) context_.warn(child, "<texture> without a filename; ignored");
       } else {
         context_.note_unsupported(child);
       }
     }
     return material;
+  }
+
+  Eigen::Vector4d read_rgba(const XMLElement* color) const {
+    const Eigen::Vector4d rgba = required_vector4(context_, color, "rgba");
+    for (int i = 0; i < 4; ++i) {
+      if (rgba[i] < 0.0 || rgba[i] > 1.0) {
+        context_.fail(color, "attribute rgba has component " + std::to_string(rgba[i]) +
+                                 "; expected 4 numbers in [0, 1]");
+      }
+    }
+    return rgba;
+  }
+
+  // Runs `read`; a UrdfError from it becomes a warning that `what` is ignored. This is how
+  // robodyn reads what urdfdom reads: urdfdom drops a malformed <visual>, <collision>,
+  // <inertial> or colour with a message and keeps the rest of the model.
+  template <typename Read>
+  void ignore_on_error(const XMLElement* e, std::string_view what, Read&& read, bool physics = false) {
+    try {
+      read();
+    } catch (const UrdfError& error) {
+      std::string message = std::string(error.what()) + " (" + std::string(what) + ", as urdfdom does)";
+      if (physics) context_.warn_physics_message(std::move(message), e->GetLineNum());
+      else context_.warn_message(std::move(message));
+    }
   }
 
   void read_robot_material(const XMLElement* e) {
@@ -190,6 +217,15 @@ class UrdfReader {
     return pose;
   }
 
+  // An optional coefficient that must be ≥ 0: absent is 0; negative is 0 with a physics
+  // warning (urdfdom keeps it, but negative damping or friction would add energy).
+  double non_negative_or_zero(const XMLElement* e, const char* name) {
+    const double value = optional_number(context_, e, name).value_or(0.0);
+    if (value >= 0.0) return value;
+    context_.warn_physics(e, std::string("negative ") + name + " " + quote_text(e->Attribute(name)) + "; 0 is used");
+    return 0.0;
+  }
+
   double non_negative(const XMLElement* e, const char* name, const char* unit) const {
     const double value = required_number(context_, e, name);
     if (value < 0.0) {
@@ -202,11 +238,11 @@ class UrdfReader {
   UrdfGeometry read_geometry(const XMLElement* geometry) {
     const XMLElement* shape = geometry->FirstChildElement();
     if (shape == nullptr) {
-      context_.fail(geometry, "empty <geometry>; expected one of <box>, <cylinder>, <sphere>, <mesh>");
+      context_.fail(geometry, "empty <geometry>; expected one of " + std::string(kShapes));
     }
     if (const XMLElement* second = shape->NextSiblingElement()) {
-      context_.fail(second, "a second shape in <geometry> (<" + tag_name(shape) + "> on line " +
-                                std::to_string(shape->GetLineNum()) + "); expected exactly one shape");
+      context_.warn(second, "a second shape in <geometry> (<" + tag_name(shape) + "> on line " +
+                                std::to_string(shape->GetLineNum()) + "); only the first is used");
     }
     if (named(shape, "box")) {
       UrdfBox box{required_vector3(context_, shape, "size")};
@@ -219,6 +255,9 @@ class UrdfReader {
       return UrdfCylinder{non_negative(shape, "radius", "m"), non_negative(shape, "length", "m")};
     }
     if (named(shape, "sphere")) return UrdfSphere{non_negative(shape, "radius", "m")};
+    if (named(shape, "capsule")) {
+      return UrdfCapsule{non_negative(shape, "radius", "m"), non_negative(shape, "length", "m")};
+    }
     if (named(shape, "mesh")) {
       UrdfMesh mesh;
       mesh.filename = required_attribute(context_, shape, "filename");
@@ -227,18 +266,21 @@ class UrdfReader {
         mesh.resolved_path = path->string();
       } else {
         context_.warn(shape, "mesh file " + quote_text(mesh.filename) +
-                                 " not found (package:// through the package search path, relative to the URDF's "
-                                 "folder otherwise); the geometry is kept without a file");
+                                 " not found (package://NAME/ is searched in --package-path directories, then "
+                                 "ROBODYN_PACKAGE_PATH, then the URDF's folder and its ancestors; other names are "
+                                 "relative to the URDF's folder); the geometry is kept without a file");
       }
       return mesh;
     }
-    context_.fail(shape, "unknown geometry <" + tag_name(shape) +
-                             ">; expected one of <box>, <cylinder>, <sphere>, <mesh>");
+    context_.fail(shape, "unknown geometry <" + tag_name(shape) + ">; expected one of " + std::string(kShapes));
   }
 
   // ---- links ----
 
-  UrdfInertial read_inertial(const XMLElement* e) const {
+  // A missing <inertia> or missing components are zero (a point mass, or a tensor with those
+  // entries 0) with a physics warning; anything else wrong throws (and the caller ignores the
+  // whole <inertial>, as urdfdom does).
+  UrdfInertial read_inertial(const XMLElement* e) {
     UrdfInertial inertial;
     inertial.line = e->GetLineNum();
     inertial.origin = read_pose(unique_child(context_, e, "origin"));
@@ -247,13 +289,24 @@ class UrdfReader {
     if (inertial.mass < 0.0) {
       context_.fail(mass, "negative mass " + quote_text(mass->Attribute("value")) + "; expected mass ≥ 0 kg");
     }
-    const XMLElement* inertia = required_child(context_, e, "inertia");
-    inertial.ixx = required_number(context_, inertia, "ixx");
-    inertial.ixy = required_number(context_, inertia, "ixy");
-    inertial.ixz = required_number(context_, inertia, "ixz");
-    inertial.iyy = required_number(context_, inertia, "iyy");
-    inertial.iyz = required_number(context_, inertia, "iyz");
-    inertial.izz = required_number(context_, inertia, "izz");
+    const XMLElement* inertia = unique_child(context_, e, "inertia");
+    if (inertia == nullptr) {
+      context_.warn_physics(e, "no <inertia>; the rotational inertia about the centre of mass is taken as zero");
+      return inertial;
+    }
+    std::string missing;
+    auto component = [&](const char* name) {
+      const std::optional<double> value = optional_number(context_, inertia, name);
+      if (!value) missing += (missing.empty() ? "" : ", ") + std::string(name);
+      return value.value_or(0.0);
+    };
+    inertial.ixx = component("ixx");
+    inertial.ixy = component("ixy");
+    inertial.ixz = component("ixz");
+    inertial.iyy = component("iyy");
+    inertial.iyz = component("iyz");
+    inertial.izz = component("izz");
+    if (!missing.empty()) context_.warn_physics(inertia, "missing attributes " + missing + "; taken as 0");
     return inertial;
   }
 
@@ -309,14 +362,24 @@ class UrdfReader {
     UrdfLink link;
     link.name = required_attribute(context_, e, "name");
     link.line = e->GetLineNum();
-    if (const XMLElement* inertial = unique_child(context_, e, "inertial")) {
-      link.inertial = read_inertial(inertial);
+    if (const XMLElement* inertial = e->FirstChildElement("inertial")) {
+      if (const XMLElement* second = inertial->NextSiblingElement("inertial")) {
+        context_.warn_physics(second, "a second <inertial> (the first is on line " +
+                                          std::to_string(inertial->GetLineNum()) + "); the first is used");
+      }
+      ignore_on_error(
+          inertial, "the <inertial> is ignored and the link is massless", [&] { link.inertial = read_inertial(inertial); },
+          /*physics=*/true);
       note_unknown_children(inertial, {"origin", "mass", "inertia"});
     }
     for (const XMLElement* child = e->FirstChildElement(); child; child = child->NextSiblingElement()) {
-      if (named(child, "visual")) link.visuals.push_back(read_visual(child));
-      else if (named(child, "collision")) link.collisions.push_back(read_collision(child));
-      else if (!named(child, "inertial")) context_.note_unsupported(child);
+      if (named(child, "visual")) {
+        ignore_on_error(child, "the <visual> is ignored", [&] { link.visuals.push_back(read_visual(child)); });
+      } else if (named(child, "collision")) {
+        ignore_on_error(child, "the <collision> is ignored", [&] { link.collisions.push_back(read_collision(child)); });
+      } else if (!named(child, "inertial")) {
+        context_.note_unsupported(child);
+      }
     }
     return link;
   }
@@ -338,15 +401,16 @@ class UrdfReader {
     return *type;
   }
 
-  Eigen::Vector3d read_axis(const XMLElement* joint, UrdfJointType type) const {
+  Eigen::Vector3d read_axis(const XMLElement* joint, UrdfJointType type) {
     const XMLElement* axis_element = unique_child(context_, joint, "axis");
     if (axis_element == nullptr) return Eigen::Vector3d::UnitX();
     const Eigen::Vector3d axis = vector3_or(context_, axis_element, "xyz", Eigen::Vector3d::UnitX());
     if (!uses_axis(type)) return Eigen::Vector3d::UnitX();
     const double norm = axis.stableNorm();  // no under- or overflow for tiny or huge components
     if (!(norm > 0.0)) {
-      context_.fail(axis_element, "zero axis " + quote_text(axis_element->Attribute("xyz")) + "; expected a non-zero " +
-                                      "direction (it is normalized)");
+      context_.warn_physics(axis_element, "zero axis " + quote_text(axis_element->Attribute("xyz")) +
+                                              "; the default axis (1, 0, 0) is used");
+      return Eigen::Vector3d::UnitX();
     }
     return axis / norm;
   }
@@ -370,16 +434,15 @@ class UrdfReader {
       joint.limits.effort = optional_number(context_, limit, "effort");
       joint.limits.velocity = optional_number(context_, limit, "velocity");
       if (joint.limits.lower && joint.limits.upper && *joint.limits.lower > *joint.limits.upper) {
-        context_.fail(limit, "lower " + quote_text(limit->Attribute("lower")) + " is above upper " +
-                                 quote_text(limit->Attribute("upper")) + "; expected lower ≤ upper");
+        context_.warn_physics(limit, "lower " + quote_text(limit->Attribute("lower")) + " is above upper " +
+                                         quote_text(limit->Attribute("upper")) + "; the position limits are ignored");
+        joint.limits.lower.reset();
+        joint.limits.upper.reset();
       }
     }
     if (const XMLElement* dynamics = unique_child(context_, e, "dynamics")) {
-      joint.dynamics.damping = optional_number(context_, dynamics, "damping").value_or(0.0);
-      joint.dynamics.friction = optional_number(context_, dynamics, "friction").value_or(0.0);
-      if (joint.dynamics.damping < 0.0 || joint.dynamics.friction < 0.0) {
-        context_.fail(dynamics, "negative damping or friction; expected damping ≥ 0 and friction ≥ 0");
-      }
+      joint.dynamics.damping = non_negative_or_zero(dynamics, "damping");
+      joint.dynamics.friction = non_negative_or_zero(dynamics, "friction");
     }
     if (const XMLElement* mimic = unique_child(context_, e, "mimic")) {
       joint.mimic = UrdfMimic{required_attribute(context_, mimic, "joint"),

@@ -41,6 +41,8 @@ std::string geometry(const Geometry& g) {
   if (const auto* s = std::get_if<SphereGeometry>(&g)) return "<sphere radius=\"" + num(s->radius) + "\"/>";
   if (const auto* c = std::get_if<CylinderGeometry>(&g))
     return "<cylinder radius=\"" + num(c->radius) + "\" length=\"" + num(c->length) + "\"/>";
+  if (const auto* c = std::get_if<CapsuleGeometry>(&g))
+    return "<capsule radius=\"" + num(c->radius) + "\" length=\"" + num(c->length) + "\"/>";
   const auto& m = std::get<MeshGeometry>(g);
   // The resolved absolute path keeps the file readable from wherever the URDF is written.
   return "<mesh filename=\"" + escape(m.path.empty() ? m.filename : m.path) + "\" scale=\"" + vec(m.scale) + "\"/>";

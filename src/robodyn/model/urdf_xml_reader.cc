@@ -147,6 +147,16 @@ void SourceContext::warn(const XMLElement* element, std::string_view what) {
   warnings_.push_back(location(source_, element->GetLineNum()) + describe(element) + ": " + std::string(what));
 }
 
+void SourceContext::warn_physics(const XMLElement* element, std::string_view what) {
+  warn_physics_message(location(source_, element->GetLineNum()) + describe(element) + ": " + std::string(what),
+                       element->GetLineNum());
+}
+
+void SourceContext::warn_physics_message(std::string message, int line) {
+  warnings_.push_back(message);
+  physics_.push_back({std::move(message), line});
+}
+
 void SourceContext::note_unsupported(const XMLElement* element) {
   const std::string name = tag_name(element);
   auto [it, inserted] = unsupported_.try_emplace(name);

@@ -13,6 +13,8 @@
 #include <Eigen/Core>
 #include <tinyxml2.h>
 
+#include "robodyn/model/urdf_document.h"
+
 namespace robodyn::urdf_detail {
 
 using tinyxml2::XMLElement;
@@ -43,6 +45,13 @@ class SourceContext {
 
   /// Records "SOURCE:LINE: <element>: what".
   void warn(const XMLElement* element, std::string_view what);
+  /// Records a complete one-line warning (e.g. the message of a caught UrdfError).
+  void warn_message(std::string message) { warnings_.push_back(std::move(message)); }
+  /// Records a warning about physical meaning (see UrdfDocument::physics_warnings), located at
+  /// `element`, or a complete message located at `line`.
+  void warn_physics(const XMLElement* element, std::string_view what);
+  void warn_physics_message(std::string message, int line);
+  const std::vector<UrdfDocument::PhysicsWarning>& physics_warnings() const { return physics_; }
   /// Records an element robodyn does not use; reported once per element name (see warnings()).
   void note_unsupported(const XMLElement* element);
   /// The warnings in the order they were first raised; unsupported-element notes come last.
@@ -56,6 +65,7 @@ class SourceContext {
   };
   std::string source_;
   std::vector<std::string> warnings_;
+  std::vector<UrdfDocument::PhysicsWarning> physics_;
   std::map<std::string, Unsupported> unsupported_;
   std::vector<std::string> unsupported_order_;
 };

@@ -42,6 +42,9 @@ MechanismVisualizer::MechanismVisualizer(const Mechanism& mechanism, Visualizer&
       geometry = Sphere{sphere->radius};
     } else if (const auto* cylinder = std::get_if<CylinderGeometry>(&visual.geometry)) {
       geometry = Cylinder{cylinder->radius, cylinder->length};
+    } else if (const auto* capsule = std::get_if<CapsuleGeometry>(&visual.geometry)) {
+      // The viewer has no capsule primitive: its bounding cylinder (caps included) stands in.
+      geometry = Cylinder{capsule->radius, capsule->length + 2 * capsule->radius};
     } else if (const auto* mesh = std::get_if<MeshGeometry>(&visual.geometry)) {
       if (mesh->path.empty()) {
         warnings_.push_back("visual '" + visual.name + "' of body '" + mechanism.body(visual.body).name +

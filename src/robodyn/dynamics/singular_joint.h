@@ -1,0 +1,33 @@
+// The error for a singular model (docs/models.md#physics-checks): when ABA meets a joint whose
+// articulated inertia Sᵀ Iᴬ S is not positive definite, or the mass-matrix factorization a
+// pivot D_k ≤ 0, the call throws robodyn::Error naming the joint instead of returning NaN.
+// The test is on the scalar's value (value_of), so it costs one comparison per joint; scalars
+// without a value (symbolic) are not tested.
+#pragma once
+
+#include "robodyn/common/dual.h"
+#include "robodyn/model/mechanism.h"
+
+namespace robodyn {
+
+/// Pivots below this fraction of their scale are singular: rounding leaves 1e-17 where a
+/// point mass on its own joint axis has exactly zero (model/mechanism_physics.cc uses the same).
+inline constexpr double kSingularPivotTolerance = 1e-12;
+
+/// false when the pivot `d` is ≤ kSingularPivotTolerance · `scale` or NaN (a singular or
+/// indefinite mass matrix); `scale` is a non-negative size of what `d` came from (0: d > 0).
+template <typename T>
+bool is_positive_pivot(const T& d, const T& scale) {
+  if constexpr (requires { value_of(d); }) {
+    return value_of(d) > kSingularPivotTolerance * value_of(scale);
+  } else {
+    return true;
+  }
+}
+
+/// Throws "`algorithm`: joint 'NAME' (moving body 'BODY') sees a singular articulated inertia …".
+[[noreturn]] void throw_singular_joint(const Mechanism& m, BodyId body, const char* algorithm);
+/// The same for velocity coordinate `dof` (names the joint that owns it).
+[[noreturn]] void throw_singular_coordinate(const Mechanism& m, int dof, const char* algorithm);
+
+}  // namespace robodyn
