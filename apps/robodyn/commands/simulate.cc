@@ -15,6 +15,7 @@
 #include "apps/robodyn/model_options.h"
 #include "apps/robodyn/option_validators.h"
 #include "robodyn/common/interrupt.h"
+#include "robodyn/dynamics/loop_constraints.h"
 #include "robodyn/dynamics/momentum.h"
 #include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/sim/sim.h"
@@ -49,6 +50,18 @@ struct SimulateOptions {
 
 double energy(MechanismState<double>& s) { return kinetic_energy(s) + gravitational_potential_energy(s); }
 
+// A model with loop joints starts on its constraint manifold: the loop-closure projection
+// (Levenberg–Marquardt on the loop errors, v = 0) from the start configuration. Starting
+// with open loops, the Baumgarte terms yank the mechanism shut and the run diverges.
+void close_loops_before_start(MechanismState<double>& state, const std::string& urdf) {
+  if (state.mechanism().loop_joints().empty()) return;
+  const LoopClosureReport r = close_loops_report(state, 1e-10, 200);
+  if (!r.converged)
+    throw Error(urdf + ": the loops do not close from the start configuration (residual " +
+                std::to_string(r.residual) + ", worst loop joint '" + r.worst_loop_joint +
+                "'); expected a closable mechanism");
+}
+
 void run_simulate(const SimulateOptions& o) {
   const bool floating = o.floating || o.ground;
   const Mechanism m = mechanism_from_urdf(o.urdf, o.model.urdf(floating));
@@ -62,6 +75,7 @@ void run_simulate(const SimulateOptions& o) {
   MechanismState<double> state(m);
   const int atlas_joints = set_atlas_nominal_configuration(state);
   if (atlas_joints == 0) state.set_zero();
+  close_loops_before_start(state, o.urdf);
   if (contact) {
     state.resize_s(contact->num_states());
     place_on_ground(state, *contact);

@@ -14,12 +14,13 @@ namespace robodyn {
 /// point mass on its own joint axis has exactly zero (model/mechanism_physics.cc uses the same).
 inline constexpr double kSingularPivotTolerance = 1e-12;
 
-/// false when the pivot `d` is ≤ kSingularPivotTolerance · `scale` or NaN (a singular or
-/// indefinite mass matrix); `scale` is a non-negative size of what `d` came from (0: d > 0).
+/// false when the pivot `d` is ≤ kSingularPivotTolerance · `scale` (a singular or indefinite
+/// mass matrix); `scale` is a non-negative size of what `d` came from (0: d > 0). A NaN pivot
+/// passes: NaN comes from a NaN state, which the callers (the simulator) report as such.
 template <typename T>
 bool is_positive_pivot(const T& d, const T& scale) {
   if constexpr (requires { value_of(d); }) {
-    return value_of(d) > kSingularPivotTolerance * value_of(scale);
+    return !(value_of(d) <= kSingularPivotTolerance * value_of(scale));
   } else {
     return true;
   }

@@ -154,7 +154,7 @@ class UrdfReader {
           context_.warn(child, "a second <color>; the first is used");
           continue;
         }
-        ignore_on_error(child, "the colour is ignored", [&] { material.rgba = read_rgba(child); });
+        ignore_on_error("the colour is ignored", [&] { material.rgba = read_rgba(child); });
       } else if (named(child, "texture")) {
         material.texture_filename = optional_attribute(child, "filename").value_or("");
         if (material.texture_filename.empty()) context_.warn(child, "<texture> without a filename; ignored");
@@ -180,12 +180,12 @@ class UrdfReader {
   // robodyn reads what urdfdom reads: urdfdom drops a malformed <visual>, <collision>,
   // <inertial> or colour with a message and keeps the rest of the model.
   template <typename Read>
-  void ignore_on_error(const XMLElement* e, std::string_view what, Read&& read, bool physics = false) {
+  void ignore_on_error(std::string_view what, Read&& read, bool physics = false) {
     try {
       read();
     } catch (const UrdfError& error) {
       std::string message = std::string(error.what()) + " (" + std::string(what) + ", as urdfdom does)";
-      if (physics) context_.warn_physics_message(std::move(message), e->GetLineNum());
+      if (physics) context_.warn_physics_message(std::move(message), error.line());
       else context_.warn_message(std::move(message));
     }
   }
@@ -368,15 +368,15 @@ class UrdfReader {
                                           std::to_string(inertial->GetLineNum()) + "); the first is used");
       }
       ignore_on_error(
-          inertial, "the <inertial> is ignored and the link is massless", [&] { link.inertial = read_inertial(inertial); },
+          "the <inertial> is ignored and the link is massless", [&] { link.inertial = read_inertial(inertial); },
           /*physics=*/true);
       note_unknown_children(inertial, {"origin", "mass", "inertia"});
     }
     for (const XMLElement* child = e->FirstChildElement(); child; child = child->NextSiblingElement()) {
       if (named(child, "visual")) {
-        ignore_on_error(child, "the <visual> is ignored", [&] { link.visuals.push_back(read_visual(child)); });
+        ignore_on_error("the <visual> is ignored", [&] { link.visuals.push_back(read_visual(child)); });
       } else if (named(child, "collision")) {
-        ignore_on_error(child, "the <collision> is ignored", [&] { link.collisions.push_back(read_collision(child)); });
+        ignore_on_error("the <collision> is ignored", [&] { link.collisions.push_back(read_collision(child)); });
       } else if (!named(child, "inertial")) {
         context_.note_unsupported(child);
       }
