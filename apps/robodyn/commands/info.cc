@@ -12,6 +12,7 @@
 #include "apps/robodyn/model_options.h"
 #include "robodyn/dynamics/dynamics.h"
 #include "robodyn/dynamics/loop_constraints.h"
+#include "robodyn/mjcf/model_file.h"
 #include "robodyn/model/urdf_mechanism.h"
 
 namespace {
@@ -80,7 +81,7 @@ json dynamics_timings(const Mechanism& m, MechanismState<double>& state, int sam
 }
 
 void run_info(const InfoOptions& o) {
-  const Mechanism m = mechanism_from_urdf(o.urdf, o.model.urdf(o.floating, !o.keep_fixed));
+  const Mechanism m = mechanism_from_file(o.urdf, o.model.urdf(o.floating, !o.keep_fixed));  // MJCF (.xml) through MuJoCo
   MechanismState<double> state(m);
   const Vec3<double> com = center_of_mass(state);
   const json timings = dynamics_timings(m, state, o.timing_samples);
@@ -157,8 +158,8 @@ void run_info(const InfoOptions& o) {
 
 void setup_info(CLI::App& app) {
   static InfoOptions o;
-  auto* cmd = app.add_subcommand("info", "Summarize a URDF model: bodies, joints, coordinates, mass, timings");
-  cmd->add_option("urdf", o.urdf, "URDF file")->required()->check(CLI::ExistingFile);
+  auto* cmd = app.add_subcommand("info", "Summarize a URDF or MJCF model: bodies, joints, coordinates, mass, timings");
+  cmd->add_option("urdf", o.urdf, "URDF file, or MJCF (.xml) read by MuJoCo")->required()->check(CLI::ExistingFile);
   cmd->add_flag("--floating", o.floating, "Attach the root link by a floating joint");
   cmd->add_flag("--keep-fixed-joints", o.keep_fixed, "Do not merge fixed joints");
   cmd->add_option("--timing-samples", o.timing_samples, "Calls per timing (0: skip)")->check(CLI::NonNegativeNumber);
