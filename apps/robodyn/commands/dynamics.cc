@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/robodyn/command_registry.h"
+#include "apps/robodyn/model_options.h"
 #include "robodyn/common/error.h"
 #include "robodyn/dynamics/dynamics.h"
 #include "robodyn/dynamics/frames.h"
@@ -31,6 +32,7 @@ struct DynamicsOptions {
   std::string urdf, state_file;
   std::vector<std::string> frames;
   bool floating = false, json = false, close_loops = false, no_baumgarte = false;
+  cli::ModelReadOptions model;
 };
 
 json matrix_json(const MatX<double>& M) {
@@ -77,7 +79,7 @@ void print_frames(const json& frames) {
 }
 
 void run_dynamics(const DynamicsOptions& o) {
-  const Mechanism m = mechanism_from_file(o.urdf, {.floating = o.floating});  // MJCF (.xml) through MuJoCo
+  const Mechanism m = mechanism_from_file(o.urdf, o.model.urdf(o.floating));  // MJCF (.xml) through MuJoCo
   const StateFileContents input = read_state_file(o.state_file, m);
   MechanismState<double> state(m);
   const VecX<double>& q = input.q;
@@ -178,6 +180,7 @@ void setup_dynamics(CLI::App& app) {
   cmd->add_flag("--no-baumgarte", o.no_baumgarte, "Constrained dynamics without Baumgarte stabilization");
   cmd->add_flag("--json", o.json, "Print one JSON document");
   cmd->add_option("--frames", o.frames, "Bodies or frames (merged links) whose pose, twist and Jacobians to print");
+  cli::add_model_read_options(cmd, o.model);
   cmd->callback([] { run_dynamics(o); });
 }
 

@@ -12,8 +12,10 @@
 
 #include "apps/robodyn/command_registry.h"
 #include "apps/robodyn/exit_codes.h"
+#include "apps/robodyn/model_options.h"
 #include "apps/robodyn/option_validators.h"
 #include "robodyn/common/interrupt.h"
+#include "robodyn/dynamics/loop_constraints.h"
 #include "robodyn/dynamics/momentum.h"
 #include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/sim/sim.h"
@@ -28,6 +30,7 @@ using json = nlohmann::json;
 
 struct SimulateOptions {
   std::string urdf;
+  cli::ModelReadOptions model;
   double duration = 10.0;
   double dt = 3e-3;
   std::string integrator = "rk4";
@@ -47,9 +50,21 @@ struct SimulateOptions {
 
 double energy(MechanismState<double>& s) { return kinetic_energy(s) + gravitational_potential_energy(s); }
 
+// A model with loop joints starts on its constraint manifold: the loop-closure projection
+// (Levenberg–Marquardt on the loop errors, v = 0) from the start configuration. Starting
+// with open loops, the Baumgarte terms yank the mechanism shut and the run diverges.
+void close_loops_before_start(MechanismState<double>& state, const std::string& urdf) {
+  if (state.mechanism().loop_joints().empty()) return;
+  const LoopClosureReport r = close_loops_report(state, 1e-10, 200);
+  if (!r.converged)
+    throw Error(urdf + ": the loops do not close from the start configuration (residual " +
+                std::to_string(r.residual) + ", worst loop joint '" + r.worst_loop_joint +
+                "'); expected a closable mechanism");
+}
+
 void run_simulate(const SimulateOptions& o) {
   const bool floating = o.floating || o.ground;
-  const Mechanism m = mechanism_from_urdf(o.urdf, {.floating = floating});
+  const Mechanism m = mechanism_from_urdf(o.urdf, o.model.urdf(floating));
   std::optional<SoftContact> contact;
   if (o.ground) {
     auto points = contact_points_from_collisions(m);
@@ -60,6 +75,7 @@ void run_simulate(const SimulateOptions& o) {
   MechanismState<double> state(m);
   const int atlas_joints = set_atlas_nominal_configuration(state);
   if (atlas_joints == 0) state.set_zero();
+  close_loops_before_start(state, o.urdf);
   if (contact) {
     state.resize_s(contact->num_states());
     place_on_ground(state, *contact);
@@ -177,6 +193,7 @@ void setup_simulate(CLI::App& app) {
   static SimulateOptions o;
   auto* cmd = app.add_subcommand("simulate", "Simulate a robot with soft ground contact and an optional PD hold");
   cmd->add_option("urdf", o.urdf, "URDF file")->required()->check(CLI::ExistingFile);
+  cli::add_model_read_options(cmd, o.model);
   cmd->add_option("--duration", o.duration, "Simulated time [s]")->check(cli::duration_seconds());
   cmd->add_option("--dt", o.dt, "Step [s] (first trial step for dopri5)")->check(cli::positive_up_to(1.0, "s"));
   cmd->add_option("--integrator", o.integrator, "rk4, mk4 (Munthe-Kaas RK4), dopri5 (adaptive) or ros2 (stiff Rosenbrock)");

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "robodyn/common/error.h"
+#include "robodyn/model/mechanism_physics.h"
 #include "robodyn/model/name_lookup.h"
 
 namespace robodyn {
@@ -44,7 +45,7 @@ MechanismDraft MechanismDraft::from(const Mechanism& m) {
   d.collisions = m.collisions();
   d.loop_joints = m.loop_joints();
   d.mimic_joints = m.mimic_joints();
-  d.strict_inertia = m.warnings().empty();
+  d.strict_inertia = physics_problems(m).empty();  // a lenient source stays lenient
   return d;
 }
 
