@@ -9,7 +9,7 @@ set_source_files_properties(support/models_dir.cc PROPERTIES
 target_include_directories(robodyn_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support
                                                        ${PROJECT_SOURCE_DIR}/src)
 
-foreach(module IN ITEMS common spatial model dynamics contact sim qp viz control lcm scenarios scalars apps peers)
+foreach(module IN ITEMS common spatial model dynamics contact sim qp viz control lcm scenarios batch scalars apps peers)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

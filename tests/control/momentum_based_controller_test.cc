@@ -2,6 +2,7 @@
 // allocates nothing, and degrades safely on infeasible problems and bad states.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <random>
 
 #include "allocation_counter.h"
@@ -193,6 +194,48 @@ TEST(MomentumBasedController, BadSetUpIsRejected) {
   controller.finalize();
   EXPECT_THROW(controller.add_task(std::make_shared<LinearMomentumRateTask>(scene.mechanism)), Error);
   EXPECT_THROW(StandingController(scene.mechanism, {}, scene.state), Error);
+}
+
+}  // namespace
+}  // namespace robodyn::control
+
+namespace robodyn::control {
+namespace {
+
+// A batch worker reuses one controller for many runs: after reset() it must compute what a
+// new controller computes, bit for bit, and its counters start again.
+TEST(StandingController, ResetForgetsEarlierSteps) {
+  AtlasScene scene;
+  MechanismState<double> nominal = scene.state;
+  StandingController fresh(scene.mechanism, scene.contact.points(), scene.state);
+  StandingController reused(scene.mechanism, scene.contact.points(), scene.state,
+                            {.momentum = {.hold_steps = 3}});
+  VecX<double> tau_fresh = VecX<double>::Zero(nominal.nv()), tau = tau_fresh;
+  fresh.compute(0.0, nominal, tau_fresh);
+  // History: a tumbling state (other active constraints), then an infeasible QP (fallback).
+  MechanismState<double> tumbling = scene.state;
+  std::mt19937 rng(7);
+  std::normal_distribution<double> normal(0.0, 0.5);
+  for (int i = 0; i < tumbling.nv(); ++i) tumbling.mutable_v()[i] = normal(rng);
+  for (int k = 0; k < 5; ++k) {
+    reused.compute(0.0, tumbling, tau);
+    EXPECT_EQ(reused.momentum_controller().outcome(), ControlOutcome::solved);
+  }
+  MomentumBasedController& qp = reused.momentum_controller();
+  for (int i = 0; i < qp.num_contacts(); ++i) qp.contact(i).active = false;
+  reused.compute(0.0, tumbling, tau);
+  ASSERT_NE(qp.outcome(), ControlOutcome::solved);
+  ASSERT_GT(qp.fallbacks(), 0);
+  for (int i = 0; i < qp.num_contacts(); ++i) qp.contact(i).active = true;
+  reused.reset();
+  EXPECT_EQ(qp.outcome(), ControlOutcome::not_run);
+  EXPECT_EQ(qp.steps(), 0);
+  EXPECT_EQ(qp.fallbacks(), 0);
+  tau.setZero();
+  reused.compute(0.0, nominal, tau);
+  EXPECT_EQ(qp.outcome(), ControlOutcome::solved);
+  EXPECT_EQ(std::memcmp(tau.data(), tau_fresh.data(), sizeof(double) * tau.size()), 0)
+      << (tau - tau_fresh).cwiseAbs().maxCoeff();
 }
 
 }  // namespace

@@ -263,6 +263,17 @@ void MomentumBasedController::compute(double, MechanismState<double>& state, Vec
   fallback(state, tau);
 }
 
+void MomentumBasedController::reset() {
+  if (problem_) problem_->solver().forget_warm_start();
+  outcome_ = ControlOutcome::not_run;
+  steps_ = fallbacks_ = limit_violations_ = 0;
+  held_steps_ = 0;
+  have_good_tau_ = false;
+  last_tau_.setZero();
+  vdot_.setZero();
+  rho_.setZero();
+}
+
 Vec3<double> MomentumBasedController::contact_force(int i) const {
   const int N = options_.basis_vectors;
   if (i < 0 || i >= num_contacts()) throw Error("contact_force: no contact " + std::to_string(i));

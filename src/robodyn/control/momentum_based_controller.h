@@ -67,6 +67,10 @@ class MomentumBasedController : public Controller<double> {
 
   /// One control step: τ (nv) for the state. Never throws after finalize(); never NaN.
   void compute(double t, MechanismState<double>& state, VecX<double>& tau) override;
+  /// Forgets everything earlier steps left behind (the solver's warm start, the held torque,
+  /// the counters), so the next run computes exactly what a new controller would: a batch
+  /// worker reuses one controller for many runs. No allocation.
+  void reset();
 
   // ---- results of the last step ----
   ControlOutcome outcome() const { return outcome_; }

@@ -42,6 +42,9 @@ class StandingController : public Controller<double> {
                      MechanismState<double>& nominal, StandingControllerOptions options = {});
 
   void compute(double t, MechanismState<double>& state, VecX<double>& tau) override;
+  /// MomentumBasedController::reset (the targets are the constructor's; set_com_target is not
+  /// undone).
+  void reset() { controller_.reset(); }
 
   MomentumBasedController& momentum_controller() { return controller_; }
   const MomentumBasedController& momentum_controller() const { return controller_; }

@@ -28,10 +28,9 @@ std::string default_atlas_urdf() {
   throw Error("cannot find the Atlas model (tried " + list + "); pass --urdf");
 }
 
-AtlasScene::AtlasScene(const std::string& urdf)
+AtlasScene::AtlasScene(const std::string& urdf, const SoftContactModel& model)
     : mechanism(mechanism_from_urdf(urdf, {.floating = true})),
-      contact(mechanism, contact_points_from_collisions(mechanism), {HalfSpace::ground()},
-              atlas_contact_model()),
+      contact(mechanism, contact_points_from_collisions(mechanism), {HalfSpace::ground()}, model),
       state(mechanism) {
   if (contact.points().empty())
     throw Error(

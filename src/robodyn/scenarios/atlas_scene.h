@@ -25,8 +25,10 @@ std::string default_atlas_urdf();
 /// atlas_contact_model(), the nominal configuration placed on the ground at rest
 /// (place_on_ground). Not movable (the contact and the state point at the mechanism).
 struct AtlasScene {
-  /// robodyn::Error if the URDF cannot be read or has no contact points.
-  explicit AtlasScene(const std::string& urdf = default_atlas_urdf());
+  /// robodyn::Error if the URDF cannot be read or has no contact points. `model`: the foot
+  /// contact's law (batch runs vary it).
+  explicit AtlasScene(const std::string& urdf = default_atlas_urdf(),
+                      const SoftContactModel& model = atlas_contact_model());
   AtlasScene(const AtlasScene&) = delete;
   AtlasScene& operator=(const AtlasScene&) = delete;
   Mechanism mechanism;

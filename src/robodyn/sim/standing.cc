@@ -71,9 +71,15 @@ void StandingMonitor::update(MechanismState<double>& state) {
   com_max_ = std::max(com_max_, com.z());
   com_dev_ = std::max(com_dev_, (com - com0_).norm());
   if (!contact_) return;
-  const Eigen::Matrix3Xd p = contact_point_positions(state, *contact_);
-  for (int i = 0; i < p.cols(); ++i)
-    if (tracked_[i]) slip_ = std::max(slip_, (p.col(i) - p0_.col(i)).head<2>().norm());
+  // Point by point rather than through contact_point_positions: a monitor updated at every
+  // sample of a batch run must not allocate.
+  const std::vector<ContactPoint>& points = contact_->points();
+  for (int i = 0; i < static_cast<int>(points.size()); ++i) {
+    if (!tracked_[i]) continue;
+    const Transform<double>& X = state.X_WB(points[i].body);
+    const Vec3<double> p = X.R * points[i].p_B + X.p;
+    slip_ = std::max(slip_, (p - p0_.col(i)).head<2>().norm());
+  }
 }
 
 }  // namespace robodyn

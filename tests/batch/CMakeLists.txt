@@ -1,0 +1,2 @@
+file(GLOB ROBODYN_BATCH_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+robodyn_test(robodyn_batch_tests SOURCES ${ROBODYN_BATCH_TESTS} LIBS robodyn_batch TIMEOUT 120)
