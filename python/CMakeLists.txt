@@ -30,12 +30,12 @@ set(ROBODYN_PYTHON_PACKAGE ${ROBODYN_PYTHON_DIR}/robodyn)
 
 # Few translation units, by area: pybind11 code is slow to compile.
 pybind11_add_module(robodyn_python MODULE NO_EXTRAS
-  src/module.cc src/dynamics.cc src/sim.cc src/viz.cc src/qp_control.cc)
+  src/module.cc src/dynamics.cc src/sim.cc src/viz.cc src/qp_control.cc src/batch.cc)
 set_target_properties(robodyn_python PROPERTIES
   OUTPUT_NAME _robodyn
   LIBRARY_OUTPUT_DIRECTORY ${ROBODYN_PYTHON_PACKAGE}
   CXX_VISIBILITY_PRESET hidden)
-target_link_libraries(robodyn_python PRIVATE robodyn_control robodyn_viz robodyn_sim robodyn_contact
+target_link_libraries(robodyn_python PRIVATE robodyn_batch robodyn_control robodyn_viz robodyn_sim robodyn_contact
   robodyn_qp robodyn_dynamics robodyn_model)
 # Uncertainty propagation with the Measurement scalar, when the scalars module is built.
 if(TARGET robodyn_scalars)

@@ -9,6 +9,7 @@ every cache is refreshed). ``state.s`` has no caches and is a writable view.
 from ._robodyn import *  # noqa: F401,F403
 from ._robodyn import Visualizer
 from . import qp  # noqa: F401
+from . import batch  # noqa: F401
 
 __all__ = [name for name in dir() if not name.startswith("_")]
 

@@ -85,6 +85,7 @@ void init_sim(py::module_& m);
 void init_viz(py::module_& m);
 void init_qp(py::module_& m);
 void init_control(py::module_& m);
+void init_batch(py::module_& m);    // python/src/batch.cc
 void init_scalars(py::module_& m);  // python/src/scalars.cc, with ROBODYN_PYTHON_SCALARS
 
 }  // namespace robodyn::python

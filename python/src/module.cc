@@ -297,6 +297,7 @@ PYBIND11_MODULE(_robodyn, m) {
   auto qp = m.def_submodule("qp", "Parameterized QPs (Parametron.jl-style): build once, re-solve.");
   python::init_qp(qp);
   python::init_control(m);
+  python::init_batch(m);
 #ifdef ROBODYN_PYTHON_SCALARS
   python::init_scalars(m);
 #endif

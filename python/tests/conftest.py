@@ -29,3 +29,14 @@ def cli():
     if not path or not os.path.exists(path):
         pytest.skip("ROBODYN_CLI (the robodyn command line) is not set")
     return path
+
+
+@pytest.fixture(scope="session")
+def cluster():
+    """A Dask LocalCluster and its client: processes, two single-threaded workers, loopback
+    only, no dashboard (the tests' network rule)."""
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                  dashboard_address=None, worker_dashboard_address=None) as c:
+        with distributed.Client(c) as client:
+            yield c, client
