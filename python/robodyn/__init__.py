@@ -10,6 +10,7 @@ from ._robodyn import *  # noqa: F401,F403
 from ._robodyn import Visualizer
 from . import qp  # noqa: F401
 from . import dual  # noqa: F401
+from . import batch  # noqa: F401
 
 
 
