@@ -151,6 +151,14 @@ TEST(QpsReader, FixedColumnsAllowBlanksInNames) {
   EXPECT_EQ(d.ineq_lower[1], 1.0);
 }
 
+// A line of only a form feed or vertical tab is blank, like one of spaces: before, it reached
+// the section parser with no name to read (undefined behaviour, found by the QPS fuzzer).
+TEST(QpsReader, ControlWhitespaceLinesAreBlank) {
+  const QpsProblem p = parse("\f\nNAME ff\nROWS\n N obj\n\v\nCOLUMNS\n\tx\tobj\t2\n \f\nENDATA\n");
+  EXPECT_EQ(p.name, "ff");
+  EXPECT_EQ(p.qp.linear[0], 2.0);
+}
+
 // Free format (names longer than the fixed fields, tabs) is the fallback.
 TEST(QpsReader, FreeFormatFallback) {
   const QpsProblem p = parse(

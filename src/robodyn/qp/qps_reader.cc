@@ -495,7 +495,8 @@ QpsProblem Parser::parse() {
   while (std::getline(in_, line)) {
     ++line_number_;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '*' || line.find_first_not_of(" \t") == std::string::npos) continue;
+    // Blank means what the field splitter (istream >>) skips, so a section line has a name.
+    if (line.empty() || line[0] == '*' || line.find_first_not_of(" \t\n\v\f\r") == std::string::npos) continue;
     if (section_ == Section::kEnd) fail("text after ENDATA");
     if (line[0] != ' ' && line[0] != '\t') {
       on_section(line);
