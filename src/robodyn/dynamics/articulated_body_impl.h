@@ -30,10 +30,15 @@ template <typename T, int N>
     Dinv(0, 0) = T(1) / D(0, 0);
   } else {
     const Eigen::LLT<MatN> llt(D);
-    if (llt.info() != Eigen::Success) return false;
-    for (int i = 0; i < N; ++i) {
-      const T l = llt.matrixL()(i, i);
-      if (!is_positive_pivot(T(l * l), scale)) return false;
+    // A non-finite D comes from a non-finite state (a diverging simulation), not from a
+    // singular model: let the NaN through, as the one-coordinate pivot test does, so the
+    // caller's own checks report the divergence.
+    if (all_values_finite(D)) {
+      if (llt.info() != Eigen::Success) return false;
+      for (int i = 0; i < N; ++i) {
+        const T l = llt.matrixL()(i, i);
+        if (!is_positive_pivot(T(l * l), scale)) return false;
+      }
     }
     Dinv = llt.solve(MatN::Identity());
   }

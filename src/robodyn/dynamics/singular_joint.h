@@ -5,6 +5,8 @@
 // without a value (symbolic) are not tested.
 #pragma once
 
+#include <cmath>
+
 #include "robodyn/common/dual.h"
 #include "robodyn/model/mechanism.h"
 
@@ -24,6 +26,19 @@ bool is_positive_pivot(const T& d, const T& scale) {
   } else {
     return true;
   }
+}
+
+/// Whether every entry's value is finite (always true for scalars without a value, such as
+/// symbolic expressions).
+template <typename Derived>
+bool all_values_finite(const Eigen::MatrixBase<Derived>& a) {
+  using T = typename Derived::Scalar;
+  if constexpr (requires(const T& x) { value_of(x); }) {
+    for (Eigen::Index j = 0; j < a.cols(); ++j)
+      for (Eigen::Index i = 0; i < a.rows(); ++i)
+        if (!std::isfinite(static_cast<double>(value_of(a(i, j))))) return false;
+  }
+  return true;
 }
 
 /// Throws "`algorithm`: joint 'NAME' (moving body 'BODY') sees a singular articulated inertia …".
