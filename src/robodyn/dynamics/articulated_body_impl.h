@@ -24,22 +24,16 @@ template <typename T, int N>
   r.U.template middleCols<N>(v0) = U;
   const MatN D = Sj.transpose() * U;
   MatN Dinv;
-  const T scale = IA.trace();  // kg + kg m²: a size of the articulated inertia, 0 if massless
   if constexpr (N == 1) {
-    if (!is_positive_pivot(D(0, 0), scale)) return false;
+    if (!is_positive_pivot(D(0, 0), T(IA.trace()))) return false;  // scale: kg + kg m²
     Dinv(0, 0) = T(1) / D(0, 0);
   } else {
     const Eigen::LLT<MatN> llt(D);
-    // A non-finite D comes from a non-finite state (a diverging simulation), not from a
-    // singular model: let the NaN through, as the one-coordinate pivot test does, so the
-    // caller's own checks report the divergence.
-    if (all_values_finite(D)) {
-      if (llt.info() != Eigen::Success) return false;
-      for (int i = 0; i < N; ++i) {
-        const T l = llt.matrixL()(i, i);
-        if (!is_positive_pivot(T(l * l), scale)) return false;
-      }
-    }
+    // Singular: a pivot of D that is zero within rounding (a subtree without mass along one of
+    // the joint's directions). Not merely "not positive definite": in a simulation's trial
+    // states far from the model's (a rejected adaptive step) D can come out indefinite with
+    // large pivots, and that state is the integrator's to reject, not a singular model.
+    if (llt.info() != Eigen::Success && has_vanishing_pivot(D, T(IA.trace()))) return false;
     Dinv = llt.solve(MatN::Identity());
   }
   r.D_inv.template block<N, N>(0, 6 * block) = Dinv;

@@ -5,6 +5,7 @@
 // without a value (symbolic) are not tested.
 #pragma once
 
+#include <Eigen/Cholesky>
 #include <cmath>
 
 #include "robodyn/common/dual.h"
@@ -28,17 +29,23 @@ bool is_positive_pivot(const T& d, const T& scale) {
   }
 }
 
-/// Whether every entry's value is finite (always true for scalars without a value, such as
-/// symbolic expressions).
-template <typename Derived>
-bool all_values_finite(const Eigen::MatrixBase<Derived>& a) {
-  using T = typename Derived::Scalar;
-  if constexpr (requires(const T& x) { value_of(x); }) {
-    for (Eigen::Index j = 0; j < a.cols(); ++j)
-      for (Eigen::Index i = 0; i < a.rows(); ++i)
-        if (!std::isfinite(static_cast<double>(value_of(a(i, j))))) return false;
+/// Whether the symmetric matrix `D` has a pivot (LDLᵀ with pivoting) of magnitude at most
+/// kSingularPivotTolerance · `scale`; false for scalars without a value (symbolic).
+template <typename MatN, typename T>
+bool has_vanishing_pivot(const MatN& D, const T& scale) {
+  if constexpr (requires { value_of(scale); }) {
+    using Values = Eigen::Matrix<double, MatN::RowsAtCompileTime, MatN::ColsAtCompileTime>;
+    Values values(D.rows(), D.cols());
+    for (Eigen::Index j = 0; j < D.cols(); ++j)
+      for (Eigen::Index i = 0; i < D.rows(); ++i) values(i, j) = static_cast<double>(value_of(D(i, j)));
+    const Eigen::LDLT<Values> ldlt(values);
+    const double limit = kSingularPivotTolerance * static_cast<double>(value_of(scale));
+    for (Eigen::Index i = 0; i < ldlt.vectorD().size(); ++i)
+      if (std::abs(ldlt.vectorD()(i)) <= limit) return true;  // a NaN (diverged state) does not
+    return false;
+  } else {
+    return false;
   }
-  return true;
 }
 
 /// Throws "`algorithm`: joint 'NAME' (moving body 'BODY') sees a singular articulated inertia …".
