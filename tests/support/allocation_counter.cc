@@ -38,7 +38,10 @@ inline void note() {
 }  // namespace
 
 #if defined(ROBODYN_COUNT_WITH_ASAN_HOOKS)
-#include <sanitizer/allocator_interface.h>
+// Declared here rather than through <sanitizer/allocator_interface.h>: clang ships that
+// header, GCC 12 does not, but both sanitizer runtimes export the function.
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
+                                                         void (*free_hook)(const volatile void*));
 
 namespace {
 void on_malloc(const volatile void*, std::size_t) { note(); }
