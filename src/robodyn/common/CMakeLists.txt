@@ -1,1 +1,2 @@
-robodyn_module(common SOURCES bounded_file.cc interrupt.cc option_checks.cc printable.cc)
+robodyn_module(common SOURCES bounded_file.cc interrupt.cc option_checks.cc printable.cc shared_library.cc
+               PUBLIC_LIBS ${CMAKE_DL_LIBS})  # dlopen (shared_library.h)

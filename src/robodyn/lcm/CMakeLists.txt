@@ -25,8 +25,7 @@ add_custom_target(robodyn_lcm_types DEPENDS ${LCM_GEN_HEADERS})
 
 file(GLOB ROBODYN_LCM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 # liblcm itself is loaded on first use (lcm_library.h), so nothing links it at start-up.
-robodyn_module(lcm SOURCES ${ROBODYN_LCM_SOURCES} DEPS common spatial model dynamics
-               PUBLIC_LIBS ${CMAKE_DL_LIBS})
+robodyn_module(lcm SOURCES ${ROBODYN_LCM_SOURCES} DEPS common spatial model dynamics)
 add_dependencies(robodyn_lcm robodyn_lcm_types)
 target_include_directories(robodyn_lcm PUBLIC $<BUILD_INTERFACE:${LCM_GEN_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/robodyn/lcm/generated> ${ROBODYN_LCM_INCLUDE})

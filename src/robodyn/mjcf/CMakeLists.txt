@@ -8,7 +8,7 @@ if(TARGET mujoco::mujoco)
   # MuJoCo's headers are needed to build.
   set(_mjcf_compiler mjcf_mechanism.cc mujoco_library.cc)
   get_target_property(_mjcf_mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
-  set(_mjcf_libs ${CMAKE_DL_LIBS})
+  set(_mjcf_libs)
 else()
   message(STATUS "MuJoCo (libmujoco-dev) not found: robodyn reads no MJCF")
   set(_mjcf_compiler mjcf_unavailable.cc)
