@@ -7,6 +7,7 @@
 #include <exception>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "apps/robodyn/command_registry.h"
 #include "apps/robodyn/exit_codes.h"
@@ -21,6 +22,17 @@ bool wants_json(int argc, char** argv) {
   for (int i = 1; i < argc; ++i)
     if (std::strcmp(argv[i], "--json") == 0) return true;
   return false;
+}
+
+// The command named on the command line, or nullptr (help, version, a typo): only that command's
+// options are built, so a run touches neither the other commands' code nor their CLI11 state
+// (start-up is part of the footprint that `cli.footprint` checks).
+const robodyn::cli::Command* named_command(int argc, char** argv,
+                                           const std::vector<robodyn::cli::Command>& commands) {
+  if (argc < 2 || argv[1][0] == '-') return nullptr;
+  for (const auto& command : commands)
+    if (command.name == argv[1]) return &command;
+  return nullptr;
 }
 
 int report_error(const std::string& what, int code, bool json) {
@@ -39,7 +51,10 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "robodyn " ROBODYN_VERSION_STRING);
   auto& commands = registered_commands();
   std::sort(commands.begin(), commands.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
-  for (auto& command : commands) command.setup(app);
+  if (const auto* only = named_command(argc, argv, commands))
+    only->setup(app);
+  else
+    for (auto& command : commands) command.setup(app);
   forbid_non_finite_numbers(app);
   robodyn::install_interrupt_handlers();
   const bool json = wants_json(argc, argv);

@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # The CLI's footprint: `robodyn` does not load liblcm or GLib at start-up (they are loaded by
 # the LCM transport when a balancing command first needs them), and `robodyn dynamics` on
-# Atlas stays within its resident-memory budget (ROBODYN_DYNAMICS_RSS_KB, default 7600 kB: linking libmujoco made it 8.1 MB, liblcm + GLib 7.4 MB; without both it reads 6.7-7.2 MB from run to run on a loaded host; the issue asks for 6;
+# Atlas stays within its resident-memory budget (ROBODYN_DYNAMICS_RSS_KB, default 7200 kB: linking libmujoco made it 8.1 MB, liblcm + GLib 7.4 MB; without both, and with only the named command's options built, it reads 6.5-6.6 MB; a C++ "hello" that prints one vector size reads 3.2 MB on the same host; the issue asks for 6;
 # peak RSS as /usr/bin/time or getrusage report it, shared libraries included).
 # Usage: footprint_test.sh ROBODYN MODELS_DIR
 set -euo pipefail
 robodyn=$1
 models=$2
-budget=${ROBODYN_DYNAMICS_RSS_KB:-7600}
+budget=${ROBODYN_DYNAMICS_RSS_KB:-7200}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
