@@ -117,18 +117,26 @@ TEST(Mjcf, JointsLimitsDampingSitesAndGeometry) {
   EXPECT_NEAR(elbow.limits.position_upper[0], M_PI / 2 - M_PI / 18, 1e-12);
   EXPECT_NO_THROW(m.find_body("thigh/hip_x"));  // the first of thigh's two hinges
   for (const char* frame : {"imu", "hand_tcp", "head"}) EXPECT_NO_THROW(m.find_frame(frame)) << frame;
-  int spheres = 0, boxes = 0, cylinders = 0;
+  int spheres = 0, boxes = 0, cylinders = 0, capsules = 0;
   for (const Visual& v : m.visuals()) {
     spheres += std::holds_alternative<SphereGeometry>(v.geometry);
     boxes += std::holds_alternative<BoxGeometry>(v.geometry);
     cylinders += std::holds_alternative<CylinderGeometry>(v.geometry);
+    if (const auto* c = std::get_if<CapsuleGeometry>(&v.geometry)) {
+      ++capsules;
+      if (c->radius == 0.05) EXPECT_NEAR(c->length, 0.4, 1e-12);  // the thigh: fromto 0.4 m, caps excluded
+    }
   }
   EXPECT_EQ(spheres, 1);
   EXPECT_EQ(boxes, 2);
   EXPECT_EQ(cylinders, 1);
+  EXPECT_EQ(capsules, 2);
+  // The floor plane has no robodyn geometry: skipped, and said so.
+  ASSERT_EQ(m.warnings().size(), 1u);
+  EXPECT_NE(m.warnings()[0].find("geom 'floor' (plane) has no robodyn geometry"), std::string::npos) << m.warnings()[0];
   const Mechanism cartpole = mechanism_from_file(model_path("cartpole.xml"));
   EXPECT_EQ(cartpole.joint(cartpole.find_joint("slider")).limits.position_upper[0], 2.0);
-  EXPECT_EQ(cartpole.collisions().size(), 1u);  // the cart's box; the rail collides with nothing
+  EXPECT_EQ(cartpole.collisions().size(), 2u);  // the cart's box and the pole's capsule; the rail collides with nothing
 }
 
 std::string error_of(const std::string& path) {
@@ -138,6 +146,22 @@ std::string error_of(const std::string& path) {
     return e.what();
   }
   return "";
+}
+
+TEST(Mjcf, WhatRobodynDoesNotModelIsAWarning) {
+  const std::string path = ::testing::TempDir() + "/armature_model.xml";
+  std::ofstream(path) << "<mujoco>\n  <worldbody>\n    <body>\n      <joint name=\"hinge\" type=\"hinge\" armature=\"0.2\"/>\n"
+                         "      <geom type=\"sphere\" size=\"0.1\"/>\n      <body pos=\"0 0 -0.3\">\n"
+                         "        <joint name=\"ball\" type=\"ball\" limited=\"true\" range=\"0 45\"/>\n"
+                         "        <geom type=\"ellipsoid\" size=\"0.1 0.05 0.05\"/>\n      </body>\n    </body>\n"
+                         "  </worldbody>\n</mujoco>\n";
+  const Mechanism m = mechanism_from_file(path);
+  std::string all;
+  for (const std::string& w : m.warnings()) all += w + "\n";
+  EXPECT_NE(all.find("joint 'hinge': armature 0.2"), std::string::npos) << all;
+  EXPECT_NE(all.find("ball joint 'ball': its range"), std::string::npos) << all;
+  EXPECT_NE(all.find("(ellipsoid) has no robodyn geometry"), std::string::npos) << all;
+  EXPECT_EQ(m.warnings().size(), 3u) << all;
 }
 
 TEST(Mjcf, WhatMuJoCoCannotCompileIsReportedWithItsMessage) {

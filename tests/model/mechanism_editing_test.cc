@@ -10,6 +10,7 @@
 #include "robodyn/model/mechanism_editing.h"
 #include "robodyn/model/random_mechanism.h"
 #include "robodyn/model/urdf_mechanism.h"
+#include "models_dir.h"
 
 namespace robodyn {
 namespace {
@@ -74,6 +75,25 @@ TEST(MechanismEditing, AttachPrefixesNamesAndKeepsTheOriginals) {
   EXPECT_TRUE(map.undetermined_joints().empty());
   EXPECT_DOUBLE_EQ(q2[both.joint(both.find_joint("rail")).q_index], q[0]);
   EXPECT_DOUBLE_EQ(q2[both.joint(both.find_joint("arm/" + tool.joint(2).name)).q_index], q[1 + 2]);
+}
+
+TEST(MechanismEditing, AttachKeepsTheChildsMimicCouplingsUnderTheirNewNames) {
+  const Mechanism gripper = mechanism_from_urdf(std::string(ROBODYN_MODELS_DIR) + "/gripper/mimic_gripper.urdf");
+  ASSERT_FALSE(gripper.mimic_joints().empty());
+  AttachOptions o;
+  o.prefix = "hand/";
+  const Mechanism both = attach(cart(), "cart", gripper, o);
+  ASSERT_EQ(both.mimic_joints().size(), gripper.mimic_joints().size());
+  for (size_t i = 0; i < gripper.mimic_joints().size(); ++i) {
+    const MimicJoint& was = gripper.mimic_joints()[i];
+    const MimicJoint& is = both.mimic_joints()[i];
+    EXPECT_EQ(is.joint, "hand/" + was.joint);
+    EXPECT_EQ(is.mimicked, "hand/" + was.mimicked);
+    EXPECT_EQ(both.joint(is.joint_id).name, is.joint);
+    EXPECT_EQ(both.joint(is.mimicked_id).name, is.mimicked);
+    EXPECT_EQ(is.multiplier, was.multiplier);
+    EXPECT_EQ(is.offset, was.offset);
+  }
 }
 
 TEST(MechanismEditing, AttachReportsClashesAndMissingBodies) {

@@ -35,7 +35,7 @@ BotCoreCodec::BotCoreCodec(const Mechanism& mechanism) : mechanism_(&mechanism) 
   for (JointId j = 0; j < mechanism.num_joints(); ++j) {
     const Joint& joint = mechanism.joint(j);
     if (joint.nv == 0) continue;
-    if (j == 0 && joint.type == JointType::floating && joint.parent == 0) {
+    if (&joint == mechanism.floating_base()) {
       floating_ = true;
       base_body_ = joint.child;
       X_PJ_ = joint.X_PJ;

@@ -135,6 +135,15 @@ class Converter {
       s.limits.position_lower = {m_->jnt_range[2 * j] - qpos0};
       s.limits.position_upper = {m_->jnt_range[2 * j + 1] - qpos0};
     }
+    if (type == JointType::spherical && m_->jnt_limited[j])  // a cone on the rotation angle
+      builder_.add_warning(path_ + ": ball joint '" + name + "': its range (a limit on the rotation angle, " +
+                           std::to_string(m_->jnt_range[2 * j + 1]) + " rad) is not represented; unlimited");
+    for (int k = 0; k < joint_nv(type); ++k)
+      if (m_->dof_armature[dadr + k] != 0) {  // MuJoCo adds it to M's diagonal: M would differ
+        builder_.add_warning(path_ + ": joint '" + name + "': armature " + std::to_string(m_->dof_armature[dadr + k]) +
+                             " is not modelled (robodyn's M lacks it on the diagonal)");
+        break;
+      }
     joints_.push_back(MjcfJointMap{.type = type, .name = name, .qpos_address = qadr, .dof_address = dadr, .qpos0 = qpos0});
     return s;
   }
@@ -158,22 +167,38 @@ class Converter {
   bool has_massless_links_ = false;
 };
 
-// MuJoCo's primitive geoms in robodyn's geometry (MuJoCo gives half sizes); planes, height
-// fields, ellipsoids and meshes have none and are skipped.
+// MuJoCo's primitive geoms in robodyn's geometry (MuJoCo gives half sizes; a capsule's and a
+// cylinder's size is [radius, half length], both along z as robodyn's); planes, height fields,
+// ellipsoids and meshes have none and are skipped with a warning.
 std::optional<Geometry> primitive_geometry(int type, const mjtNum* size) {
   if (type == mjGEOM_SPHERE) return Geometry(SphereGeometry{size[0]});
   if (type == mjGEOM_BOX) return Geometry(BoxGeometry{Vec3<double>(2 * size[0], 2 * size[1], 2 * size[2])});
   if (type == mjGEOM_CYLINDER) return Geometry(CylinderGeometry{size[0], 2 * size[1]});
+  if (type == mjGEOM_CAPSULE) return Geometry(CapsuleGeometry{size[0], 2 * size[1]});
   return std::nullopt;
+}
+
+const char* geom_type_name(int type) {
+  switch (type) {
+    case mjGEOM_PLANE: return "plane";
+    case mjGEOM_HFIELD: return "height field";
+    case mjGEOM_ELLIPSOID: return "ellipsoid";
+    case mjGEOM_MESH: return "mesh";
+    default: return "unknown";
+  }
 }
 
 // Geoms become visuals, and collisions when they collide with something.
 void Converter::add_geoms() {
   for (int g = 0; g < m_->ngeom; ++g) {
     const std::optional<Geometry> geometry = primitive_geometry(m_->geom_type[g], m_->geom_size + 3 * g);
-    if (!geometry) continue;
-    const int b = m_->geom_bodyid[g];
     const std::string name = object_name(m_, mjOBJ_GEOM, g, "geom");
+    if (!geometry) {
+      builder_.add_warning(path_ + ": geom '" + name + "' (" + geom_type_name(m_->geom_type[g]) +
+                           ") has no robodyn geometry; not drawn, no contact");
+      continue;
+    }
+    const int b = m_->geom_bodyid[g];
     const Transform<double> X_BG = D_[b] * pose(m_->geom_pos + 3 * g, m_->geom_quat + 4 * g);
     const float* rgba = m_->geom_rgba + 4 * g;
     builder_.add_visual(Visual{.name = name, .body = body_[b], .X_BG = X_BG, .geometry = *geometry,

@@ -30,6 +30,13 @@ class Mechanism {
   const std::vector<Joint>& joints() const { return joints_; }
   const Body& body(BodyId id) const { return bodies_.at(id); }
   const Joint& joint(JointId id) const { return joints_.at(id); }
+  /// The floating joint that connects the tree to the world, when the model has a floating
+  /// base (joint 0, a floating joint from the world); nullptr otherwise. Its q is
+  /// [quaternion w x y z; position], its v [ω; v] in the base's frame.
+  const Joint* floating_base() const {
+    if (joints_.empty() || joints_[0].type != JointType::floating || joints_[0].parent != 0) return nullptr;
+    return &joints_[0];
+  }
   BodyId parent_body(BodyId id) const { return parent_[id]; }
   const std::vector<BodyId>& parent_bodies() const { return parent_; }  ///< −1 for the world
   /// Body frames first (frame id == body id), then extra frames.

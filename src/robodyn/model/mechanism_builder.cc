@@ -123,32 +123,50 @@ BodyId MechanismBuilder::find_body(const std::string& name) const {
   return find_name_or_throw(name, names, "body");
 }
 
-Mechanism MechanismBuilder::build(const BuildOptions& options) const {
+// What flattening needs to know about the builder's bodies (indexed by builder body id).
+struct MechanismBuilder::Plan {
+  std::vector<int> joint_of_child;            // the joint whose child the body is, or -1 (world)
+  std::vector<std::vector<int>> child_joints;  // the joints a body is the parent of
+  std::vector<int> order;                     // depth-first preorder from the world
+  std::vector<int> host;                      // the body itself, or the unmerged ancestor it is merged into
+  std::vector<Transform<double>> X_host;      // the body's frame in its host's frame
+  std::vector<int> new_id;                    // per host: its id in the Mechanism, else -1
+
+  // The Mechanism's body and the pose in its frame of something at X in builder body b.
+  int body(int b) const { return new_id[host[b]]; }
+  Transform<double> in_host(int b, const Transform<double>& X) const { return X_host[b] * X; }
+};
+
+// Unique names, one parent joint per body, finite joint poses.
+void MechanismBuilder::check_structure(Plan& plan) const {
   const int nb = num_bodies();
-  // --- structure: unique names, one parent joint per body, everything reaches the world.
   std::unordered_map<std::string, int> seen;
   for (int b = 0; b < nb; ++b)
     if (!seen.emplace(bodies_[b].name, b).second)
       throw Error("duplicate body name '" + bodies_[b].name + "'");
   seen.clear();
-  std::vector<int> joint_of_child(nb, -1);
-  std::vector<std::vector<int>> child_joints(nb);
+  plan.joint_of_child.assign(nb, -1);
+  plan.child_joints.assign(nb, {});
   for (int j = 0; j < static_cast<int>(joints_.size()); ++j) {
     const JointSpec& s = joints_[j];
     if (!seen.emplace(s.name, j).second) throw Error("duplicate joint name '" + s.name + "'");
     if (s.parent < 0 || s.parent >= nb || s.child <= 0 || s.child >= nb || s.parent == s.child)
       throw Error("joint '" + s.name + "': invalid parent/child body ids " +
                   std::to_string(s.parent) + "/" + std::to_string(s.child));
-    if (joint_of_child[s.child] >= 0)
+    if (plan.joint_of_child[s.child] >= 0)
       throw Error("body '" + bodies_[s.child].name + "' has two parent joints: '" +
-                  joints_[joint_of_child[s.child]].name + "' and '" + s.name + "'");
+                  joints_[plan.joint_of_child[s.child]].name + "' and '" + s.name + "'");
     if (!finite(s.X_PJ)) throw Error("joint '" + s.name + "': non-finite joint pose");
-    joint_of_child[s.child] = j;
-    child_joints[s.parent].push_back(j);
+    plan.joint_of_child[s.child] = j;
+    plan.child_joints[s.parent].push_back(j);
   }
-  // Depth-first preorder from the world: subtrees are contiguous.
-  std::vector<int> order;
-  order.reserve(nb);
+}
+
+// Depth-first preorder from the world (so that subtrees are contiguous); every body must be
+// reached.
+void MechanismBuilder::order_tree(Plan& plan) const {
+  const int nb = num_bodies();
+  plan.order.reserve(nb);
   std::vector<int> stack{0};
   std::vector<char> visited(nb, 0);
   while (!stack.empty()) {
@@ -156,72 +174,85 @@ Mechanism MechanismBuilder::build(const BuildOptions& options) const {
     stack.pop_back();
     if (visited[b]) continue;
     visited[b] = 1;
-    order.push_back(b);
-    for (auto it = child_joints[b].rbegin(); it != child_joints[b].rend(); ++it)
+    plan.order.push_back(b);
+    for (auto it = plan.child_joints[b].rbegin(); it != plan.child_joints[b].rend(); ++it)
       stack.push_back(joints_[*it].child);
   }
   for (int b = 1; b < nb; ++b)
     if (!visited[b])
       throw Error("body '" + bodies_[b].name + "' is not connected to the world" +
-                  (joint_of_child[b] < 0 ? " (no parent joint)" : " (part of a cycle)"));
+                  (plan.joint_of_child[b] < 0 ? " (no parent joint)" : " (part of a cycle)"));
+}
 
-  // --- merging: each body is hosted by itself or by the nearest unmerged ancestor.
-  std::vector<int> host(nb, 0);
-  std::vector<Transform<double>> X_host(nb);  // pose of the body frame in its host's frame
-  for (int b : order) {
+// Each body is hosted by itself or, behind a merged fixed joint, by its nearest unmerged
+// ancestor; hosts become the Mechanism's bodies, with the inertia of all they host.
+void MechanismBuilder::merge_fixed(const BuildOptions& options, Plan& plan, Mechanism& m) const {
+  const int nb = num_bodies();
+  plan.host.assign(nb, 0);
+  plan.X_host.assign(nb, Transform<double>());
+  for (int b : plan.order) {
     if (b == 0) continue;
-    const JointSpec& s = joints_[joint_of_child[b]];
+    const JointSpec& s = joints_[plan.joint_of_child[b]];
     if (s.type == JointType::fixed && options.merge_fixed_joints) {
-      host[b] = host[s.parent];
-      X_host[b] = X_host[s.parent] * s.X_PJ;
+      plan.host[b] = plan.host[s.parent];
+      plan.X_host[b] = plan.X_host[s.parent] * s.X_PJ;
     } else {
-      host[b] = b;
+      plan.host[b] = b;
     }
   }
-  Mechanism m;
-  m.name_ = name_;
-  m.gravity_ = gravity_;
-  std::vector<int> new_id(nb, -1);
-  for (int b : order)
-    if (host[b] == b) {
-      new_id[b] = static_cast<int>(m.bodies_.size());
+  plan.new_id.assign(nb, -1);
+  for (int b : plan.order)
+    if (plan.host[b] == b) {
+      plan.new_id[b] = static_cast<int>(m.bodies_.size());
       m.bodies_.push_back(Body{bodies_[b].name, SpatialInertia<double>(), -1});
     }
-  for (int b : order) m.bodies_[new_id[host[b]]].inertia += transform(bodies_[b].inertia, X_host[b]);
+  for (int b : plan.order)
+    m.bodies_[plan.body(b)].inertia += transform(bodies_[b].inertia, plan.X_host[b]);
+}
 
-  // --- joints in body order.
+// One Mechanism joint from the spec of an unmerged body's parent joint; coordinates appended.
+Joint MechanismBuilder::flat_joint(const JointSpec& s, const Plan& plan, int b, Mechanism& m) const {
+  Joint j;
+  j.name = s.name;
+  j.type = s.type;
+  j.parent = plan.body(s.parent);
+  j.child = plan.new_id[b];
+  j.X_PJ = plan.in_host(s.parent, s.X_PJ);
+  j.nq = joint_nq(s.type);
+  j.nv = joint_nv(s.type);
+  if (s.type == JointType::revolute || s.type == JointType::prismatic || s.type == JointType::planar) {
+    const double n = s.axis.norm();
+    if (!(n > 1e-12) || !s.axis.allFinite())
+      throw Error("joint '" + s.name + "': axis must be a finite non-zero vector");
+    j.axis = s.axis / n;
+  }
+  if (s.type == JointType::planar) planar_axes(j.axis, j.planar_x, j.planar_y);
+  fill_limits(s, j.nq, j.nv, j.limits);
+  j.damping = s.damping;
+  j.friction = s.friction;
+  j.q_index = m.nq_;
+  j.v_index = m.nv_;
+  m.nq_ += j.nq;
+  m.nv_ += j.nv;
+  j.S = motion_subspace(j);
+  return j;
+}
+
+// The joints in body order (joint i moves body i + 1).
+void MechanismBuilder::add_joints(const Plan& plan, Mechanism& m) const {
   m.parent_.assign(m.bodies_.size(), -1);
-  for (int b : order) {
-    if (b == 0 || host[b] != b) continue;
-    const JointSpec& s = joints_[joint_of_child[b]];
-    Joint j;
-    j.name = s.name;
-    j.type = s.type;
-    j.parent = new_id[host[s.parent]];
-    j.child = new_id[b];
-    j.X_PJ = X_host[s.parent] * s.X_PJ;
-    j.nq = joint_nq(s.type);
-    j.nv = joint_nv(s.type);
-    if (s.type == JointType::revolute || s.type == JointType::prismatic ||
-        s.type == JointType::planar) {
-      const double n = s.axis.norm();
-      if (!(n > 1e-12) || !s.axis.allFinite())
-        throw Error("joint '" + s.name + "': axis must be a finite non-zero vector");
-      j.axis = s.axis / n;
-    }
-    if (s.type == JointType::planar) planar_axes(j.axis, j.planar_x, j.planar_y);
-    fill_limits(s, j.nq, j.nv, j.limits);
-    j.damping = s.damping;
-    j.friction = s.friction;
-    j.q_index = m.nq_;
-    j.v_index = m.nv_;
-    m.nq_ += j.nq;
-    m.nv_ += j.nv;
-    j.S = motion_subspace(j);
+  for (int b : plan.order) {
+    if (b == 0 || plan.host[b] != b) continue;
+    Joint j = flat_joint(joints_[plan.joint_of_child[b]], plan, b, m);
     m.parent_[j.child] = j.parent;
     m.bodies_[j.child].joint = static_cast<JointId>(m.joints_.size());
-    m.joints_.push_back(j);
+    m.joints_.push_back(std::move(j));
   }
+}
+
+// Per-body coordinate ranges, coordinate names, joints by type, and the degree-of-freedom
+// tree (each dof's parent dof and its ancestor list) that the sparse algorithms walk.
+void MechanismBuilder::index_coordinates(Mechanism& m) {
   m.body_v_index_.assign(m.bodies_.size(), 0);
   m.body_q_index_.assign(m.bodies_.size(), 0);
   m.body_nv_.assign(m.bodies_.size(), 0);
@@ -240,45 +271,60 @@ Mechanism MechanismBuilder::build(const BuildOptions& options) const {
       m.dof_body_.push_back(j.child);
     }
   }
-
   m.dof_ancestor_offsets_.push_back(0);
   for (int k = 0; k < m.nv_; ++k) {
     for (int i = k; i >= 0; i = m.dof_parent_[i]) m.dof_ancestors_.push_back(i);
     m.dof_ancestor_offsets_.push_back(static_cast<int>(m.dof_ancestors_.size()));
   }
+}
 
-  // --- frames: body frames, merged links, user frames; then geometry.
+// Body frames, merged links (kept as frames), user frames; then visuals, collisions and loop
+// joints, each moved onto its host body.
+void MechanismBuilder::add_frames_and_geometry(const Plan& plan, Mechanism& m) const {
+  const int nb = num_bodies();
+  auto check = [nb](int body, const char* what, const std::string& name) {
+    if (body < 0 || body >= nb) throw Error(std::string(what) + " '" + name + "': invalid body id");
+  };
   for (const Body& b : m.bodies_) m.frames_.push_back(Frame{b.name, static_cast<int>(&b - m.bodies_.data()), {}});
-  for (int b : order)
-    if (host[b] != b) m.frames_.push_back(Frame{bodies_[b].name, new_id[host[b]], X_host[b]});
+  for (int b : plan.order)
+    if (plan.host[b] != b) m.frames_.push_back(Frame{bodies_[b].name, plan.body(b), plan.X_host[b]});
   for (const Frame& f : frames_) {
-    if (f.body < 0 || f.body >= nb) throw Error("frame '" + f.name + "': invalid body id");
-    m.frames_.push_back(Frame{f.name, new_id[host[f.body]], X_host[f.body] * f.X_BF});
+    check(f.body, "frame", f.name);
+    m.frames_.push_back(Frame{f.name, plan.body(f.body), plan.in_host(f.body, f.X_BF)});
   }
-  for (Visual v : visuals_) {
-    if (v.body < 0 || v.body >= nb) throw Error("visual '" + v.name + "': invalid body id");
-    v.X_BG = X_host[v.body] * v.X_BG;
-    v.body = new_id[host[v.body]];
-    m.visuals_.push_back(v);
-  }
-  for (Collision c : collisions_) {
-    if (c.body < 0 || c.body >= nb) throw Error("collision '" + c.name + "': invalid body id");
-    c.X_BG = X_host[c.body] * c.X_BG;
-    c.body = new_id[host[c.body]];
-    m.collisions_.push_back(c);
-  }
+  auto rehost = [&](auto geometry, const char* what, auto& out) {
+    check(geometry.body, what, geometry.name);
+    geometry.X_BG = plan.in_host(geometry.body, geometry.X_BG);
+    geometry.body = plan.body(geometry.body);
+    out.push_back(std::move(geometry));
+  };
+  for (const Visual& v : visuals_) rehost(v, "visual", m.visuals_);
+  for (const Collision& c : collisions_) rehost(c, "collision", m.collisions_);
   for (LoopJoint l : loop_joints_) {
-    if (l.body1 < 0 || l.body1 >= nb || l.body2 < 0 || l.body2 >= nb)
-      throw Error("loop joint '" + l.name + "': invalid body id");
-    l.X_1J = X_host[l.body1] * l.X_1J;
-    l.X_2J = X_host[l.body2] * l.X_2J;
-    l.body1 = new_id[host[l.body1]];
-    l.body2 = new_id[host[l.body2]];
+    check(l.body1, "loop joint", l.name);
+    check(l.body2, "loop joint", l.name);
+    l.X_1J = plan.in_host(l.body1, l.X_1J);
+    l.X_2J = plan.in_host(l.body2, l.X_2J);
+    l.body1 = plan.body(l.body1);
+    l.body2 = plan.body(l.body2);
     m.loop_joints_.push_back(l);
   }
-  m.mimic_joints_ = resolve_mimic_joints(m, mimic_joints_);
+}
 
-  // --- physics (after merging): admissible inertias on moving bodies, no singular joint.
+// Validation, merging and flattening in named phases; the physics checks run on the merged
+// result, since merging is what gives a massless link its inertia.
+Mechanism MechanismBuilder::build(const BuildOptions& options) const {
+  Plan plan;
+  check_structure(plan);
+  order_tree(plan);
+  Mechanism m;
+  m.name_ = name_;
+  m.gravity_ = gravity_;
+  merge_fixed(options, plan, m);
+  add_joints(plan, m);
+  index_coordinates(m);
+  add_frames_and_geometry(plan, m);
+  m.mimic_joints_ = resolve_mimic_joints(m, mimic_joints_);
   m.warnings_ = warnings_;
   for (PhysicsProblem& problem : physics_problems(m)) {
     if (options.strict_inertia) throw InertiaError(problem.message, problem.body);

@@ -60,6 +60,15 @@ class MechanismBuilder {
   Mechanism build(const BuildOptions& options = {}) const;
 
  private:
+  struct Plan;  // the phases' shared record (mechanism_builder.cc)
+  void check_structure(Plan& plan) const;
+  void order_tree(Plan& plan) const;
+  void merge_fixed(const BuildOptions& options, Plan& plan, Mechanism& m) const;
+  Joint flat_joint(const JointSpec& spec, const Plan& plan, int body, Mechanism& m) const;
+  void add_joints(const Plan& plan, Mechanism& m) const;
+  static void index_coordinates(Mechanism& m);
+  void add_frames_and_geometry(const Plan& plan, Mechanism& m) const;
+
   std::string name_;
   std::vector<Body> bodies_;  // bodies_[0] is the world
   std::vector<JointSpec> joints_;

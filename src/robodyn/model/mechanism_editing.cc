@@ -38,6 +38,10 @@ void add_prefix(MechanismDraft& d, const std::string& prefix) {
     if (!v.name.empty()) v.name = prefix + v.name;
   for (Collision& c : d.collisions)
     if (!c.name.empty()) c.name = prefix + c.name;
+  for (MimicJoint& c : d.mimic_joints) {  // couplings name their joints: renamed with them
+    c.joint = prefix + c.joint;
+    c.mimicked = prefix + c.mimicked;
+  }
 }
 
 }  // namespace
@@ -89,6 +93,7 @@ Mechanism attach(const Mechanism& parent, const std::string& body, const Mechani
     l.body2 = id(l.body2);
     d.loop_joints.push_back(l);
   }
+  d.mimic_joints.insert(d.mimic_joints.end(), c.mimic_joints.begin(), c.mimic_joints.end());
   d.strict_inertia = d.strict_inertia && c.strict_inertia;
   Mechanism out = d.build();
   if (map) *map = StateMap::derive({{&parent, ""}, {&child, o.prefix}}, out);

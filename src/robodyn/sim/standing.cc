@@ -42,7 +42,8 @@ Eigen::Matrix3Xd contact_point_positions(MechanismState<double>& state, const So
 
 void place_on_ground(MechanismState<double>& state, const SoftContact& contact) {
   const Mechanism& m = state.mechanism();
-  if (m.num_joints() == 0 || m.joint(0).type != JointType::floating)
+  const Joint* base = m.floating_base();
+  if (!base)
     throw Error("place_on_ground: '" + m.name() + "' has no floating base (root joint '" +
                 (m.num_joints() ? m.joint(0).name : std::string("none")) + "')");
   if (contact.points().empty()) throw Error("place_on_ground: no contact points");
@@ -53,7 +54,7 @@ void place_on_ground(MechanismState<double>& state, const SoftContact& contact) 
   const auto& law = contact.model().normal;
   const double weight = m.total_mass() * m.gravity().norm();
   const double z = std::pow(weight / (touching * law.k), 1.0 / law.n);
-  state.mutable_q()[m.joint(0).q_index + 6] += -lowest - z;
+  state.mutable_q()[base->q_index + 6] += -lowest - z;
   state.mutable_v().setZero();
 }
 

@@ -25,11 +25,12 @@ void set_strandbeest_start_configuration(MechanismState<double>& state, const st
   state.set_q(q);
   const double residual = close_loops(state, 1e-12, 200);
   if (!(residual < 1e-9)) throw Error("Strandbeest start: the loops do not close (residual " + std::to_string(residual) + ")");
-  if (m.num_joints() == 0 || m.joint(0).type != JointType::floating || feet.empty()) return;
+  const Joint* base = m.floating_base();
+  if (!base || feet.empty()) return;
   double z_min = std::numeric_limits<double>::infinity();
   for (const ContactPoint& f : feet) z_min = std::min(z_min, state.X_WB(f.body).transform_point(f.p_B).z());
   q = state.q();
-  q[m.joint(0).q_index + 6] -= z_min;  // floating q = [quaternion; position]: z is entry 6
+  q[base->q_index + 6] -= z_min;  // floating q = [quaternion; position]: z is entry 6
   state.set_q(q);
   state.mutable_v().setZero();
 }
