@@ -7,7 +7,7 @@ namespace {
 template <typename T>
 void add_path(const Mechanism& m, const Mat6X<T>& S, BodyId body, double sign, Mat6X<T>& J) {
   for (BodyId b = body; b > 0; b = m.parent_body(b)) {
-    const Joint& j = m.joint(b - 1);
+    const Joint& j = m.joint(parent_joint(b));
     for (int k = 0; k < j.nv; ++k) J.col(j.v_index + k) += S.col(j.v_index + k) * T(sign);
   }
 }
@@ -42,7 +42,7 @@ void point_jacobian(MechanismState<T>& state, BodyId body, const Vec3<T>& p_B,
   const Vec3<T> p = state.X_WB(body).transform_point(p_B);
   const Mat6X<T>& S = state.S_W();
   for (BodyId b = body; b > 0; b = m.parent_body(b)) {
-    const Joint& j = m.joint(b - 1);
+    const Joint& j = m.joint(parent_joint(b));
     for (int k = 0; k < j.nv; ++k) {
       const int c = j.v_index + k;
       Jp.col(c) = S.col(c).template tail<3>() + Vec3<T>(S.col(c).template head<3>()).cross(p);

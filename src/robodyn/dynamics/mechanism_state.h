@@ -54,7 +54,7 @@ class MechanismState {
   /// Pose of body b in its parent body's frame, X_λ(b)b = X_PJ X_J(q).
   const Transform<T>& X_parent_child(BodyId b) { update_joint_transforms(); return X_PB_[b]; }
   /// Motion subspace of body b's joint in the body's own frame (first nv columns).
-  const Mat6<T>& S_child(BodyId b) const { return S_child_[b - 1]; }
+  const Mat6<T>& S_child(BodyId b) const { return S_child_[parent_joint(b)]; }
   /// For a revolute joint about ±e_k of its frame: k (else −1) and the sign, per body.
   int revolute_axis(BodyId b) const { return body_axis_k_[b]; }
   double revolute_axis_sign(BodyId b) const { return body_axis_sign_[b]; }

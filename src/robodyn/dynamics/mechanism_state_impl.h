@@ -41,8 +41,8 @@ MechanismState<T>::MechanismState(const Mechanism& mechanism) : mechanism_(&mech
   body_axis_k_.assign(nb, -1);
   body_axis_sign_.assign(nb, 1.0);
   for (JointId j : m.joints_of_type(JointType::revolute)) {
-    body_axis_k_[j + 1] = axis_k_[j];
-    body_axis_sign_[j + 1] = axis_sign_[j];
+    body_axis_k_[child_body(j)] = axis_k_[j];
+    body_axis_sign_[child_body(j)] = axis_sign_[j];
   }
   gravity_ = m.gravity().template cast<T>();
   X_PB_.resize(nb);
@@ -103,7 +103,7 @@ void MechanismState<T>::update_joint_transforms() {
   const auto& joints = m.joints();
   // Parent-to-child transforms, one loop per joint type (no per-joint dispatch).
   for (JointId j : m.joints_of_type(JointType::revolute)) {
-    Transform<T>& X = X_PB_[j + 1];
+    Transform<T>& X = X_PB_[child_body(j)];
     X.p = X_PJ_[j].p;
     const T angle = q_[joints[j].q_index];
     const int k = axis_k_[j];
@@ -126,12 +126,12 @@ void MechanismState<T>::update_joint_transforms() {
     }
   }
   for (JointId j : m.joints_of_type(JointType::prismatic)) {
-    X_PB_[j + 1] = Transform<T>(X_PJ_[j].R, X_PJ_[j].p + X_PJ_[j].R * (axis_[j] * q_[joints[j].q_index]));
+    X_PB_[child_body(j)] = Transform<T>(X_PJ_[j].R, X_PJ_[j].p + X_PJ_[j].R * (axis_[j] * q_[joints[j].q_index]));
   }
-  for (JointId j : m.joints_of_type(JointType::fixed)) X_PB_[j + 1] = X_PJ_[j];
+  for (JointId j : m.joints_of_type(JointType::fixed)) X_PB_[child_body(j)] = X_PJ_[j];
   for (JointType type : {JointType::floating, JointType::planar, JointType::spherical})
     for (JointId j : m.joints_of_type(type))
-      X_PB_[j + 1] = X_PJ_[j] * joint_transform<T>(joints[j], q_.data() + joints[j].q_index);
+      X_PB_[child_body(j)] = X_PJ_[j] * joint_transform<T>(joints[j], q_.data() + joints[j].q_index);
   joints_ok_ = true;
   positions_ok_ = false;
 }
@@ -153,7 +153,7 @@ void MechanismState<T>::update_positions() {
   }
   // 3. Motion subspaces in world.
   for (JointId j : m.joints_of_type(JointType::revolute)) {
-    const Transform<T>& X = X_WB_[j + 1];
+    const Transform<T>& X = X_WB_[child_body(j)];
     const int k = axis_k_[j];
     const Vec3<T> w = k >= 0 ? Vec3<T>(X.R.col(k) * T(axis_sign_[j])) : kernels::mul3(X.R, axis_[j]);
     auto col = S_W_.col(joints[j].v_index);
@@ -163,11 +163,11 @@ void MechanismState<T>::update_positions() {
   for (JointId j : m.joints_of_type(JointType::prismatic)) {
     auto col = S_W_.col(joints[j].v_index);
     col.template head<3>().setZero();
-    col.template tail<3>() = X_WB_[j + 1].R * axis_[j];
+    col.template tail<3>() = X_WB_[child_body(j)].R * axis_[j];
   }
   for (JointType type : {JointType::floating, JointType::planar, JointType::spherical})
     for (JointId j : m.joints_of_type(type)) {
-      const Transform<T>& X = X_WB_[j + 1];
+      const Transform<T>& X = X_WB_[child_body(j)];
       for (int k = 0; k < joints[j].nv; ++k) {
         const Vec3<T> w = X.R * S_child_[j].col(k).template head<3>();
         auto col = S_W_.col(joints[j].v_index + k);
@@ -191,7 +191,7 @@ void MechanismState<T>::update_velocities() {
   V_WB_[0] = Motion<T>();
   bias_W_[0] = Motion<T>();
   for (int b = 1; b < m.num_bodies(); ++b) {
-    const Joint& j = m.joint(b - 1);
+    const Joint& j = m.joint(parent_joint(b));
     Vec6<T> vj = Vec6<T>::Zero();
     for (int k = 0; k < j.nv; ++k) vj += S_W_.col(j.v_index + k) * v_[j.v_index + k];
     const Motion<T> Vj(vj);

@@ -16,8 +16,8 @@ inline Vec3<T> cross3(const Vec3<T>& a, const Vec3<T>& b) {  // written out: Eig
 // for all joints at once.
 template <typename T>
 void parent_child_transform(const MechanismState<T>& state, BodyId b, Mat3<T>& R, Vec3<T>& p) {
-  const Joint& joint = state.mechanism().joint(b - 1);
-  const Transform<T>& X_PJ = state.X_PJ(b - 1);
+  const Joint& joint = state.mechanism().joint(parent_joint(b));
+  const Transform<T>& X_PJ = state.X_PJ(parent_joint(b));
   const T* q = state.q().data() + joint.q_index;
   switch (joint.type) {
     case JointType::revolute: {

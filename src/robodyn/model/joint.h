@@ -30,6 +30,12 @@ namespace robodyn {
 
 using BodyId = int;   ///< index into Mechanism::bodies(); 0 is the world
 using JointId = int;  ///< index into Mechanism::joints()
+
+/// In a built Mechanism, tree joint j moves body j + 1: bodies are numbered from the world in
+/// depth-first order and each non-world body has exactly one parent joint, numbered alike.
+constexpr BodyId child_body(JointId j) { return j + 1; }
+/// The tree joint that moves body b (b > 0) of a built Mechanism.
+constexpr JointId parent_joint(BodyId b) { return b - 1; }
 using FrameId = int;  ///< index into Mechanism::frames()
 
 enum class JointType { fixed, revolute, prismatic, floating, planar, spherical };

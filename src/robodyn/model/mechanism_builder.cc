@@ -261,7 +261,7 @@ void MechanismBuilder::index_coordinates(Mechanism& m) {
     m.body_q_index_[j.child] = j.q_index;
     m.body_nv_[j.child] = j.nv;
     coordinate_names(j, m.q_names_, m.v_names_);
-    m.by_type_[static_cast<int>(j.type)].push_back(j.child - 1);
+    m.by_type_[static_cast<int>(j.type)].push_back(parent_joint(j.child));
     const int parent_joint = m.bodies_[j.parent].joint;
     int parent_last_dof = -1;
     for (int p = parent_joint; p >= 0 && parent_last_dof < 0; p = m.bodies_[m.joints_[p].parent].joint)

@@ -13,7 +13,7 @@ JointId one_coordinate_joint(const Mechanism& m, const std::string& name, const 
       if (j.type != JointType::revolute && j.type != JointType::prismatic)
         throw Error("mimic joint '" + mimic + "': joint '" + name + "' is " + joint_type_name(j.type) +
                     "; mimic couples revolute and prismatic joints only");
-      return j.child - 1;
+      return parent_joint(j.child);
     }
   throw Error("mimic joint '" + mimic + "': no moving joint named '" + name + "' (a fixed joint is merged away)");
 }

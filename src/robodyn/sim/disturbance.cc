@@ -25,7 +25,7 @@ void add_point_force(MechanismState<double>& state, BodyId body, const Vec3<doub
   const Vec3<double> moment = p.cross(F);
   const Mat6X<double>& S = state.S_W();
   for (BodyId b = body; b > 0; b = m.parent_body(b)) {
-    const Joint& j = m.joint(b - 1);
+    const Joint& j = m.joint(parent_joint(b));
     for (int k = 0; k < j.nv; ++k) {
       const int c = j.v_index + k;
       tau[c] += S.col(c).head<3>().dot(moment) + S.col(c).tail<3>().dot(F);

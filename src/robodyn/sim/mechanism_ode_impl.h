@@ -27,9 +27,9 @@ MechanismOde<T>::MechanismOde(const Mechanism& mechanism, const SoftContact* con
     throw Error("MechanismOde: the soft contact was set up for another mechanism");
   state_.resize_s(ns_);
   for (const Joint& j : mechanism.joints()) {
-    if (j.type == JointType::revolute || j.type == JointType::prismatic) one_dof_joints_.push_back(j.child - 1);
-    else if (j.type == JointType::floating) quaternion_joints_.push_back(j.child - 1);
-    else if (j.type != JointType::fixed) other_joints_.push_back(j.child - 1);
+    if (j.type == JointType::revolute || j.type == JointType::prismatic) one_dof_joints_.push_back(parent_joint(j.child));
+    else if (j.type == JointType::floating) quaternion_joints_.push_back(parent_joint(j.child));
+    else if (j.type != JointType::fixed) other_joints_.push_back(parent_joint(j.child));
   }
   if (num_loop_constraints(mechanism) > 0) {  // loop joints or mimic couplings
     if constexpr (std::is_same_v<T, double> || std::is_same_v<T, Dual>)
