@@ -172,7 +172,7 @@ const Eigen::VectorXd& PinocchioPeer::forward_dynamics_aba(const Eigen::VectorXd
   return pinocchio::aba(impl_->model, *impl_->data, CRef(q), CRef(v), CRef(tau), pinocchio::Convention::WORLD);
 }
 
-const Eigen::MatrixXd& PinocchioPeer::momentum_matrix(const Eigen::VectorXd& q) {
+const PinocchioPeer::Matrix6Xd& PinocchioPeer::momentum_matrix(const Eigen::VectorXd& q) {
   return pinocchio::computeCentroidalMap(impl_->model, *impl_->data, CRef(q));
 }
 
@@ -189,10 +189,10 @@ void PinocchioPeer::aba_derivatives(const Eigen::VectorXd& q, const Eigen::Vecto
   pinocchio::computeABADerivatives(impl_->model, *impl_->data, CRef(q), CRef(v), CRef(tau));
 }
 
-const Eigen::MatrixXd& PinocchioPeer::dtau_dq() const { return impl_->data->dtau_dq; }
-const Eigen::MatrixXd& PinocchioPeer::dtau_dv() const { return impl_->data->dtau_dv; }
-const Eigen::MatrixXd& PinocchioPeer::ddq_dq() const { return impl_->data->ddq_dq; }
-const Eigen::MatrixXd& PinocchioPeer::ddq_dv() const { return impl_->data->ddq_dv; }
+const PinocchioPeer::RowMatrixXd& PinocchioPeer::dtau_dq() const { return impl_->data->dtau_dq; }
+const PinocchioPeer::RowMatrixXd& PinocchioPeer::dtau_dv() const { return impl_->data->dtau_dv; }
+const PinocchioPeer::RowMatrixXd& PinocchioPeer::ddq_dq() const { return impl_->data->ddq_dq; }
+const PinocchioPeer::RowMatrixXd& PinocchioPeer::ddq_dv() const { return impl_->data->ddq_dv; }
 Eigen::MatrixXd PinocchioPeer::minv() const { return impl_->data->Minv; }
 const Eigen::VectorXd& PinocchioPeer::ddq() const { return impl_->data->ddq; }
 

@@ -29,6 +29,12 @@ namespace robodyn::peers {
 
 class PinocchioPeer {
  public:
+  // Pinocchio's own storage types for the results returned by reference (Data::Matrix6x,
+  // Data::RowMatrixXs): declaring them as MatrixXd would return a converted temporary, a
+  // dangling reference and a copy inside every timed call.
+  using Matrix6Xd = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+  using RowMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
   /// Loads `urdf_path` with pinocchio::urdf::buildModel (a free flyer as root joint if
   /// `floating`), and matches its joints to `mechanism`'s by name (robodyn::Error naming
   /// the first one that does not match).
@@ -67,7 +73,7 @@ class PinocchioPeer {
   const Eigen::VectorXd& forward_dynamics_aba(const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                                               const Eigen::VectorXd& tau);
   /// computeCentroidalMap (centre of mass included): data.Ag, 6 × nv, [linear; angular].
-  const Eigen::MatrixXd& momentum_matrix(const Eigen::VectorXd& q);
+  const Matrix6Xd& momentum_matrix(const Eigen::VectorXd& q);
   /// computeFrameJacobian(LOCAL_WORLD_ALIGNED) of `frame`, forward kinematics of its support
   /// included, into J (6 × nv, [linear; angular]); columns off the support are left as they
   /// are (zero J once: they never change).
@@ -78,10 +84,10 @@ class PinocchioPeer {
   void aba_derivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& tau);
 
   // Results of the last calls (Pinocchio's coordinates).
-  const Eigen::MatrixXd& dtau_dq() const;
-  const Eigen::MatrixXd& dtau_dv() const;
-  const Eigen::MatrixXd& ddq_dq() const;
-  const Eigen::MatrixXd& ddq_dv() const;
+  const RowMatrixXd& dtau_dq() const;
+  const RowMatrixXd& dtau_dv() const;
+  const RowMatrixXd& ddq_dq() const;
+  const RowMatrixXd& ddq_dv() const;
   Eigen::MatrixXd minv() const;
   const Eigen::VectorXd& ddq() const;
 
