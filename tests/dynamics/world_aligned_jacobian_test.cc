@@ -8,6 +8,7 @@
 #include "allocation_counter.h"
 #include "dynamics_test_util.h"
 #include "robodyn/dynamics/world_aligned_jacobian.h"
+#include "robodyn/model/random_mechanism.h"
 #include "robodyn/model/urdf_mechanism.h"
 #include "models_dir.h"
 
@@ -79,6 +80,38 @@ TEST(WorldAlignedJacobian, AtlasFootAndColumnsOffThePathAreZero) {
     }
   }
   EXPECT_EQ(path_columns, 12);  // the floating base and six leg joints
+}
+
+// A chain deeper than the function's path segment (64 bodies), so the path is collected in
+// several segments; every third joint frame is only translated (the R_PJ = 1 shortcut) and
+// the revolute axes alternate between coordinate axes (the ±e_k shortcut) and general ones.
+Mechanism deep_chain(int n) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> g(0.0, 1.0);
+  MechanismBuilder builder("deep_chain");
+  BodyId parent = MechanismBuilder::world();
+  for (int i = 0; i < n; ++i) {
+    const BodyId child = builder.add_body("b" + std::to_string(i), random_inertia(100 + i));
+    JointSpec spec;
+    spec.name = "j" + std::to_string(i);
+    spec.type = i % 5 == 4 ? JointType::prismatic : JointType::revolute;
+    spec.parent = parent;
+    spec.child = child;
+    const Vec4<double> quat(g(rng), g(rng), g(rng), g(rng));
+    const Vec3<double> offset = Vec3<double>(g(rng), g(rng), g(rng)) * 0.05;
+    spec.X_PJ = i % 3 == 0 ? Transform<double>(Mat3<double>::Identity(), offset)
+                           : Transform<double>(quaternion_to_rotation<double>(quat.normalized()), offset);
+    spec.axis = i % 2 == 0 ? Vec3<double>::Unit(i % 3) * (i % 4 == 0 ? -1.0 : 1.0)
+                           : Vec3<double>(g(rng), g(rng), g(rng)).normalized();
+    builder.add_joint(spec);
+    parent = child;
+  }
+  return builder.build();
+}
+
+TEST(WorldAlignedJacobian, PathsLongerThanOneSegment) {
+  const Mechanism chain = deep_chain(150);
+  check_mechanism(chain, 12);
 }
 
 TEST(WorldAlignedJacobian, NoAllocationAndBadBody) {

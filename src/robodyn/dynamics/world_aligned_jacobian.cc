@@ -1,5 +1,7 @@
 #include "robodyn/dynamics/world_aligned_jacobian.h"
 
+#include <algorithm>
+
 #include "robodyn/common/error.h"
 #include "robodyn/dynamics/kernels.h"
 #include "robodyn/model/joint_kinematics.h"
@@ -12,77 +14,104 @@ inline Vec3<T> cross3(const Vec3<T>& a, const Vec3<T>& b) {  // written out: Eig
   return Vec3<T>(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]);
 }
 
-// X_λ(b)b = X_PJ X_J(q) of one joint, as MechanismState::update_joint_transforms computes it
-// for all joints at once.
+// Most URDF joint frames are only translated from their parent (rpy = 0); then the parent's
+// world rotation needs no product with R_PJ. Tested on the model's double values, so the
+// answer is the same for every scalar type.
+inline bool is_identity(const Mat3<double>& R) {
+  const double* r = R.data();
+  for (int i = 0; i < 9; ++i)
+    if (r[i] != (i % 4 == 0 ? 1.0 : 0.0)) return false;
+  return true;
+}
+
+// X_Wb = X_Wλ X_PJ X_J(q) for body b from its parent's world pose (R, p, updated in place),
+// and the columns of b's joint in world axes about the world origin ([ω; v_O]: the velocity
+// of the body-fixed point at the world origin). For a revolute joint about ±e_k of its
+// frame (almost every joint), ω is ± a column of R and X_J touches two columns of R only.
 template <typename T>
-void parent_child_transform(const MechanismState<T>& state, BodyId b, Mat3<T>& R, Vec3<T>& p) {
-  const Joint& joint = state.mechanism().joint(b - 1);
+void descend(const MechanismState<T>& state, BodyId b, Mat3<T>& R, Vec3<T>& p, Mat6X<T>& J) {
+  const Mechanism& m = state.mechanism();
+  const Joint& joint = m.joint(b - 1);
   const Transform<T>& X_PJ = state.X_PJ(b - 1);
   const T* q = state.q().data() + joint.q_index;
+  const int v0 = joint.v_index;
+  p += kernels::mul3(R, X_PJ.p);
+  Mat3<T> R_J;  // R_Wλ R_PJ: the joint frame's axes in world
+  if (is_identity(joint.X_PJ.R)) {
+    R_J = R;
+  } else {
+    kernels::mul33(R, X_PJ.R, R_J);
+  }
+  const int k = joint.type == JointType::revolute ? state.revolute_axis(b) : -1;
+  if (k >= 0) {
+    using std::cos;
+    using std::sin;
+    const T sign(state.revolute_axis_sign(b));
+    kernels::mul_axis_rotation(R_J, k, T(cos(q[0])), T(sin(q[0]) * sign), R);
+    const Vec3<T> w = R.col(k) * sign;
+    J.col(v0).template head<3>() = w;
+    J.col(v0).template tail<3>() = cross3(p, w);
+    return;
+  }
   switch (joint.type) {
-    case JointType::revolute: {
-      p = X_PJ.p;
-      const int k = state.revolute_axis(b);
-      if (k >= 0) {
-        using std::cos;
-        using std::sin;
-        kernels::mul_axis_rotation(X_PJ.R, k, T(cos(q[0])), T(sin(q[0]) * T(state.revolute_axis_sign(b))), R);
-      } else {
-        kernels::mul33(X_PJ.R, axis_angle_to_rotation<T>(joint.axis.template cast<T>(), q[0]), R);
-      }
-      return;
-    }
+    case JointType::revolute:
+      kernels::mul33(R_J, axis_angle_to_rotation<T>(joint.axis.template cast<T>(), q[0]), R);
+      break;
     case JointType::prismatic:
-      R = X_PJ.R;
-      p = X_PJ.p + kernels::mul3(X_PJ.R, Vec3<T>(joint.axis.template cast<T>() * q[0]));
-      return;
+      p += kernels::mul3(R_J, Vec3<T>(joint.axis.template cast<T>() * q[0]));
+      R = R_J;
+      break;
     case JointType::fixed:
-      R = X_PJ.R;
-      p = X_PJ.p;
-      return;
+      R = R_J;
+      break;
     default: {
-      const Transform<T> X = X_PJ * joint_transform<T>(joint, q);
-      R = X.R;
-      p = X.p;
+      const Transform<T> X_J = joint_transform<T>(joint, q);
+      p += kernels::mul3(R_J, X_J.p);
+      kernels::mul33(R_J, X_J.R, R);
     }
+  }
+  const Mat6<T>& S = state.S_child(b);
+  for (int c = 0; c < joint.nv; ++c) {
+    const Vec3<T> w = kernels::mul3(R, Vec3<T>(S.col(c).template head<3>()));
+    J.col(v0 + c).template head<3>() = w;
+    J.col(v0 + c).template tail<3>() = kernels::mul3(R, Vec3<T>(S.col(c).template tail<3>())) + cross3(p, w);
   }
 }
 
-// Walk from the body to the root. (R, r) is the pose of the point frame P
-// (origin p_B, the body's axes) in the current body's frame; each supporting joint's columns
-// are written in P's axes, about P's origin, and rotated to world axes once the walk has
-// reached the world and (R, r) = X_WP.
+// The path is walked from the root down, so each joint's world pose is one product away
+// from its parent's, but the tree stores parents only: the path's bodies are collected
+// (from the body up) in a fixed buffer, a segment of kSegment at a time for deeper paths,
+// which keeps the function allocation-free for any depth.
+constexpr int kSegment = 64;
+
 template <typename T>
-void jacobian_along_path(MechanismState<T>& state, BodyId body, const Vec3<T>& p_B, Mat6X<T>& J) {
+void jacobian_along_path(const MechanismState<T>& state, BodyId body, const Vec3<T>& p_B, Mat6X<T>& J) {
   const Mechanism& m = state.mechanism();
-  Mat3<T> R = Mat3<T>::Identity(), R_step;
-  Vec3<T> r = p_B, p_step;
-  for (BodyId b = body; b > 0; b = m.parent_body(b)) {
-    const int nv = m.body_nv()[b], v0 = m.body_v_index()[b];
-    const Mat6<T>& S = state.S_child(b);
-    for (int k = 0; k < nv; ++k) {
-      const Vec3<T> w = S.col(k).template head<3>();
-      const Vec3<T> v = Vec3<T>(S.col(k).template tail<3>()) + cross3(w, r);
-      J.col(v0 + k).template head<3>() = kernels::mul3t(R, w);
-      J.col(v0 + k).template tail<3>() = kernels::mul3t(R, v);
-    }
-    parent_child_transform(state, b, R_step, p_step);
-    r = kernels::mul3(R_step, r) + p_step;
-    Mat3<T> R_next;
-    kernels::mul33(R_step, R, R_next);
-    R = R_next;
+  int depth = 0;
+  for (BodyId b = body; b > 0; b = m.parent_body(b)) ++depth;
+  Mat3<T> R = Mat3<T>::Identity();
+  Vec3<T> p = Vec3<T>::Zero();
+  BodyId segment[kSegment];
+  for (int end = depth; end > 0;) {  // bodies at distance [start, end) from `body`
+    const int start = std::max(0, end - kSegment);
+    BodyId b = body;
+    for (int i = 0; i < start; ++i) b = m.parent_body(b);
+    for (int i = start; i < end; ++i, b = m.parent_body(b)) segment[i - start] = b;
+    for (int i = end - start - 1; i >= 0; --i) descend(state, segment[i], R, p, J);
+    end = start;
   }
+  // Shift every column from the world origin to the point: v_P = v_O + ω × p_P.
+  const Vec3<T> p_P = kernels::mul3(R, p_B) + p;
   for (BodyId b = body; b > 0; b = m.parent_body(b)) {
     const int nv = m.body_nv()[b], v0 = m.body_v_index()[b];
-    for (int k = 0; k < nv; ++k) {
-      J.col(v0 + k).template head<3>() = kernels::mul3(R, Vec3<T>(J.col(v0 + k).template head<3>()));
-      J.col(v0 + k).template tail<3>() = kernels::mul3(R, Vec3<T>(J.col(v0 + k).template tail<3>()));
+    for (int c = 0; c < nv; ++c) {
+      const Vec3<T> w = J.col(v0 + c).template head<3>();
+      J.col(v0 + c).template tail<3>() += cross3(w, p_P);
     }
   }
 }
 
 }  // namespace
-
 template <typename T>
 void world_aligned_jacobian(MechanismState<T>& state, BodyId body,
                             const std::type_identity_t<Vec3<T>>& p_B, Mat6X<T>& J) {

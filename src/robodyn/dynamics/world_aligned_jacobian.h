@@ -5,9 +5,10 @@
 // kernel frame Jacobians are built on (a frame is a body plus a pose in it).
 //
 // Only the joints that support the body are visited, and only the kinematics of that path
-// are computed (from q, one joint transform per supporting joint, walking from the body to
-// the root), so the cost grows with the depth of the body, not with the size of the
-// mechanism. The state's caches are neither used nor written. Columns of joints that do not
+// are computed (from q, one joint transform per supporting joint, composed from the root
+// down so that each column is written once in world axes, then shifted to the point), so the
+// cost grows with the depth of the body, not with the size of the mechanism; no heap
+// allocation. The state's caches are neither used nor written. Columns of joints that do not
 // support the body are zero.
 // Reference: Featherstone, "Rigid Body Dynamics Algorithms" (2008), §4.2 (eq. 4.20, the
 // body Jacobian as motion subspaces of the supporting joints) and §2.8 (changing the
