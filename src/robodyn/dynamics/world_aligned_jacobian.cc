@@ -1,6 +1,7 @@
 #include "robodyn/dynamics/world_aligned_jacobian.h"
 
 #include <algorithm>
+#include <cstring>
 
 #include "robodyn/common/error.h"
 #include "robodyn/dynamics/kernels.h"
@@ -15,19 +16,19 @@ inline Vec3<T> cross3(const Vec3<T>& a, const Vec3<T>& b) {  // written out: Eig
 }
 
 // Most URDF joint frames are only translated from their parent (rpy = 0); then the parent's
-// world rotation needs no product with R_PJ. Tested on the model's double values, so the
-// answer is the same for every scalar type.
+// world rotation needs no product with R_PJ. Tested on the model's double values (bitwise,
+// which costs a few instructions where an element loop cost ~80 per joint; a −0 entry only
+// takes the general product), so the answer is the same for every scalar type.
 inline bool is_identity(const Mat3<double>& R) {
-  const double* r = R.data();
-  for (int i = 0; i < 9; ++i)
-    if (r[i] != (i % 4 == 0 ? 1.0 : 0.0)) return false;
-  return true;
+  static constexpr double kIdentity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  return std::memcmp(R.data(), kIdentity, sizeof kIdentity) == 0;
 }
 
 // X_Wb = X_Wλ X_PJ X_J(q) for body b from its parent's world pose (R, p, updated in place),
 // and the columns of b's joint in world axes about the world origin ([ω; v_O]: the velocity
 // of the body-fixed point at the world origin). For a revolute joint about ±e_k of its
-// frame (almost every joint), ω is ± a column of R and X_J touches two columns of R only.
+// frame (almost every joint), ω is ± a column of R and X_J mixes two columns of R only; a
+// floating joint's S is the identity, so its columns are R's columns.
 template <typename T>
 void descend(const MechanismState<T>& state, BodyId b, Mat3<T>& R, Vec3<T>& p, Mat6X<T>& J) {
   const Mechanism& m = state.mechanism();
@@ -36,39 +37,53 @@ void descend(const MechanismState<T>& state, BodyId b, Mat3<T>& R, Vec3<T>& p, M
   const T* q = state.q().data() + joint.q_index;
   const int v0 = joint.v_index;
   p += kernels::mul3(R, X_PJ.p);
-  Mat3<T> R_J;  // R_Wλ R_PJ: the joint frame's axes in world
-  if (is_identity(joint.X_PJ.R)) {
-    R_J = R;
-  } else {
+  if (!is_identity(joint.X_PJ.R)) {
+    Mat3<T> R_J;  // R_Wλ R_PJ: the joint frame's axes in world
     kernels::mul33(R, X_PJ.R, R_J);
+    R = R_J;
   }
-  const int k = joint.type == JointType::revolute ? state.revolute_axis(b) : -1;
+  const int k = state.revolute_axis(b);  // −1 unless a revolute joint about ±e_k
   if (k >= 0) {
     using std::cos;
     using std::sin;
-    const T sign(state.revolute_axis_sign(b));
-    kernels::mul_axis_rotation(R_J, k, T(cos(q[0])), T(sin(q[0]) * sign), R);
+    const T sign(state.revolute_axis_sign(b)), c = cos(q[0]), s = sin(q[0]) * sign;
+    const int i = k == 2 ? 0 : k + 1, l = k == 0 ? 2 : k - 1;  // (k, i, l) cyclic
+    const Vec3<T> ci = R.col(i), cl = R.col(l);
+    R.col(i) = ci * c + cl * s;
+    R.col(l) = cl * c - ci * s;
     const Vec3<T> w = R.col(k) * sign;
     J.col(v0).template head<3>() = w;
     J.col(v0).template tail<3>() = cross3(p, w);
     return;
   }
   switch (joint.type) {
-    case JointType::revolute:
-      kernels::mul33(R_J, axis_angle_to_rotation<T>(joint.axis.template cast<T>(), q[0]), R);
+    case JointType::revolute: {
+      Mat3<T> R_next;
+      kernels::mul33(R, axis_angle_to_rotation<T>(joint.axis.template cast<T>(), q[0]), R_next);
+      R = R_next;
       break;
+    }
     case JointType::prismatic:
-      p += kernels::mul3(R_J, Vec3<T>(joint.axis.template cast<T>() * q[0]));
-      R = R_J;
+      p += kernels::mul3(R, Vec3<T>(joint.axis.template cast<T>() * q[0]));
       break;
     case JointType::fixed:
-      R = R_J;
       break;
     default: {
       const Transform<T> X_J = joint_transform<T>(joint, q);
-      p += kernels::mul3(R_J, X_J.p);
-      kernels::mul33(R_J, X_J.R, R);
+      p += kernels::mul3(R, X_J.p);
+      Mat3<T> R_next;
+      kernels::mul33(R, X_J.R, R_next);
+      R = R_next;
     }
+  }
+  if (joint.type == JointType::floating) {
+    for (int c = 0; c < 3; ++c) {
+      const Vec3<T> w = R.col(c);
+      J.col(v0 + c).template head<3>() = w;
+      J.col(v0 + c).template tail<3>() = cross3(p, w);
+      J.col(v0 + 3 + c).template tail<3>() = w;  // its angular half stays zero
+    }
+    return;
   }
   const Mat6<T>& S = state.S_child(b);
   for (int c = 0; c < joint.nv; ++c) {
