@@ -18,6 +18,7 @@
 #include "robodyn/dynamics/loop_constraints.h"
 #include "robodyn/dynamics/momentum.h"
 #include "robodyn/model/urdf_mechanism.h"
+#include "robodyn/model/urdf_parser.h"
 #include "robodyn/sim/sim.h"
 #include "robodyn/viz/mechanism_visualizer.h"
 
@@ -36,6 +37,7 @@ struct SimulateOptions {
   std::string integrator = "rk4";
   std::string controller = "none";
   bool ground = false;
+  std::string contact = "auto";
   bool floating = false;
   std::string record;
   double sample = 0.01;
@@ -62,23 +64,36 @@ void close_loops_before_start(MechanismState<double>& state, const std::string& 
                 "'); expected a closable mechanism");
 }
 
-void run_simulate(const SimulateOptions& o) {
-  const bool floating = o.floating || o.ground;
-  const Mechanism m = mechanism_from_urdf(o.urdf, o.model.urdf(floating));
-  std::optional<SoftContact> contact;
-  if (o.ground) {
-    auto points = contact_points_from_collisions(m);
-    if (points.empty())
-      throw Error(o.urdf + ": --ground needs contact points, but the model has no zero-radius collision spheres");
-    contact.emplace(m, std::move(points), std::vector<HalfSpace>{HalfSpace::ground()}, atlas_contact_model());
+// Each floating body's final origin (world) and its speed: the summary of a scene of objects.
+json floating_bodies(MechanismState<double>& state) {
+  json bodies = json::object();
+  const Mechanism& m = state.mechanism();
+  for (const Joint& j : m.joints()) {
+    if (j.type != JointType::floating) continue;
+    const Vec3<double> p = state.X_WB(j.child).p;
+    const Motion<double>& V = state.world_twists()[j.child];
+    bodies[m.body(j.child).name] = {{"position", {p.x(), p.y(), p.z()}}, {"speed", (V.lin + V.ang.cross(p)).norm()}};
   }
+  return bodies;
+}
+
+void run_simulate(const SimulateOptions& o) {
+  // A scene whose root is the world (objects on their own floating joints) stays as written;
+  // a robot gets a floating base on the ground.
+  const UrdfDocument doc = parse_urdf_file(o.urdf, o.model.urdf(false).parse);
+  const bool scene = doc.root_link_name == "world";
+  const bool floating = (o.floating || o.ground) && !scene;
+  const Mechanism m = mechanism_from_urdf_document(doc, o.model.urdf(floating));
+  std::optional<SoftContact> contact;
+  if (o.ground)
+    contact.emplace(contact_from_model(m, contact_geometry_from_name(o.contact), {HalfSpace::ground()}, atlas_contact_model()));
   MechanismState<double> state(m);
   const int atlas_joints = set_atlas_nominal_configuration(state);
   if (atlas_joints == 0) state.set_zero();
   close_loops_before_start(state, o.urdf);
   if (contact) {
     state.resize_s(contact->num_states());
-    place_on_ground(state, *contact);
+    if (!scene) place_on_ground(state, *contact);
   }
   std::unique_ptr<PdHoldController> pd;
   if (o.controller == "pd-hold") pd = std::make_unique<PdHoldController>(make_pd_hold(state, contact ? &*contact : nullptr));
@@ -146,24 +161,28 @@ void run_simulate(const SimulateOptions& o) {
   if (progress) std::cerr << "\r" << std::string(64, ' ') << "\r";
   const double rtf = result.wall_time > 0 ? result.final_time / result.wall_time : 0.0;
   const double drift = energy(state) - e0;
-  json doc = {{"urdf", o.urdf}, {"integrator", integrator_name(options.integrator)}, {"dt", o.dt},
+  json summary = {{"urdf", o.urdf}, {"integrator", integrator_name(options.integrator)}, {"dt", o.dt},
               {"controller", o.controller}, {"control_rate", o.control_rate},
               {"controller_ticks", result.controller_ticks}, {"ground", o.ground},
-              {"contact_points", contact ? contact->points().size() : 0}, {"final_time", result.final_time},
+              {"contact_points", contact ? contact->points().size() : 0},
+              {"contact_shapes", contact ? contact->shapes().size() : 0}, {"final_time", result.final_time},
               {"steps", result.steps}, {"rejected_steps", result.rejected_steps},
               {"evaluations", result.evaluations}, {"wall_time", result.wall_time}, {"real_time_factor", rtf},
               {"energy_drift", drift}, {"com_height_min", monitor.com_height_min()},
               {"com_height_max", monitor.com_height_max()}, {"com_max_deviation", monitor.com_max_deviation()},
               {"max_foot_slip", monitor.max_foot_slip()}, {"status", simulation_status_name(result.status)},
               {"message", result.message}};
-  if (!o.record.empty()) doc["record"] = o.record;
+  if (!o.record.empty()) summary["record"] = o.record;
+  summary["bodies"] = floating_bodies(state);
   if (o.json) {
-    std::cout << doc.dump(2) << "\n";
+    std::cout << summary.dump(2) << "\n";
   } else {
     std::cout << std::setprecision(6) << m.name() << ": simulated " << result.final_time << " s with "
               << integrator_name(options.integrator) << " (dt " << o.dt << " s), controller " << o.controller
               << (periodic ? " at " + std::to_string(static_cast<int>(o.control_rate)) + " Hz" : std::string())
-              << (contact ? ", ground with " + std::to_string(contact->points().size()) + " contact points" : "")
+              << (contact ? ", ground with " + std::to_string(contact->points().size()) + " contact points and " +
+                                std::to_string(contact->shapes().size()) + " shapes"
+                          : "")
               << "\n  steps " << result.steps << " (" << result.evaluations << " dynamics evaluations"
               << (result.rejected_steps ? ", " + std::to_string(result.rejected_steps) + " rejected" : "")
               << "), wall time " << result.wall_time << " s, real-time factor " << rtf << "x\n  energy change "
@@ -200,7 +219,11 @@ void setup_simulate(CLI::App& app) {
   cmd->add_option("--controller", o.controller, "none or pd-hold (nominal pose + gravity feed-forward)");
   cmd->add_option("--control-rate", o.control_rate, "Run the controller digitally at this rate [Hz] (0: continuous)")
       ->check(cli::rate_hz(true));
-  cmd->add_flag("--ground", o.ground, "Flat ground z = 0 with the model's zero-radius collision spheres (implies --floating)");
+  cmd->add_flag("--ground", o.ground,
+                "Flat ground z = 0 in contact with the model's collision geometry (implies --floating unless the root link is 'world')");
+  cmd->add_option("--contact", o.contact,
+                  "With --ground: auto (the zero-radius collision spheres if any, else the sphere, box, capsule and "
+                  "cylinder collisions), points, shapes or all");
   cmd->add_flag("--floating", o.floating, "Attach the root link by a floating joint");
   cmd->add_option("--record", o.record, "Write the trajectory: FILE.csv (CSV) or any other name (JSON lines)");
   cmd->add_option("--sample", o.sample, "Sampling interval of the record and the summary [s]")->check(cli::positive_up_to(1e6, "s"));

@@ -24,6 +24,10 @@ std::vector<ContactPoint> contact_points_from_collisions(const Mechanism& mechan
 
 SoftContact::SoftContact(const Mechanism& mechanism, std::vector<ContactPoint> points,
                          std::vector<HalfSpace> half_spaces, const SoftContactModel& model)
+    : SoftContact(mechanism, std::move(points), {}, std::move(half_spaces), model) {}
+
+SoftContact::SoftContact(const Mechanism& mechanism, std::vector<ContactPoint> points, std::vector<ContactShape> shapes,
+                         std::vector<HalfSpace> half_spaces, const SoftContactModel& model)
     : mechanism_(&mechanism), points_(std::move(points)), half_spaces_(std::move(half_spaces)), model_(model) {
   for (const ContactPoint& p : points_)
     if (p.body <= 0 || p.body >= mechanism.num_bodies())
@@ -39,6 +43,9 @@ SoftContact::SoftContact(const Mechanism& mechanism, std::vector<ContactPoint> p
   if (!(model_.normal.k > 0 && model_.normal.alpha >= 0 && model_.normal.n > 0 && model_.friction.mu >= 0 &&
         model_.friction.k >= 0 && model_.friction.b > 0))
     throw Error("soft contact model: expected k > 0, alpha >= 0, n > 0, mu >= 0, friction k >= 0, b > 0");
+  if (!shapes.empty())
+    shapes_ = ShapeContact(mechanism, std::move(shapes), half_spaces_, model_,
+                           3 * static_cast<int>(points_.size() * half_spaces_.size()));
 }
 
 #define ROBODYN_INSTANTIATE_SOFT_CONTACT(T)                                                       \

@@ -3,7 +3,10 @@
 // the friction-state rate ṡ (RigidBodyDynamics.jl's contact_dynamics!).
 //
 // State layout: for contact point i and half-space h the tangential displacement x (3, world
-// coordinates, [m]) is s[3 (i·H + h) .. +3), H = number of half-spaces; num_states() = 3·P·H.
+// coordinates, [m]) is s[3 (i·H + h) .. +3), H = number of half-spaces; then the shapes' slots
+// (shape_contact.h): per shape and half-space one slot per candidate feature
+// (half_space_manifold.h), then per candidate pair of shapes its manifold's slots
+// (shape_pairs.h). Points alone give num_states() = 3·P·H, the layout of RBD.jl.
 #pragma once
 
 #include <span>
@@ -11,8 +14,10 @@
 #include <type_traits>
 #include <vector>
 
+#include "robodyn/contact/collision_shape.h"
 #include "robodyn/contact/contact_model.h"
 #include "robodyn/contact/half_space.h"
+#include "robodyn/contact/shape_contact.h"
 #include "robodyn/dynamics/mechanism_state.h"
 
 namespace robodyn {
@@ -30,12 +35,19 @@ class SoftContact {
  public:
   SoftContact(const Mechanism& mechanism, std::vector<ContactPoint> points,
               std::vector<HalfSpace> half_spaces, const SoftContactModel& model);
+  /// With convex shapes too (collision_shape.h): each moving shape against every half-space,
+  /// and every pair of shapes on bodies that bodies_may_collide (shape_contact.h). Shapes are
+  /// evaluated in double only.
+  SoftContact(const Mechanism& mechanism, std::vector<ContactPoint> points, std::vector<ContactShape> shapes,
+              std::vector<HalfSpace> half_spaces, const SoftContactModel& model);
 
   const Mechanism& mechanism() const { return *mechanism_; }
   const std::vector<ContactPoint>& points() const { return points_; }
   const std::vector<HalfSpace>& half_spaces() const { return half_spaces_; }
   const SoftContactModel& model() const { return model_; }
-  int num_states() const { return 3 * static_cast<int>(points_.size() * half_spaces_.size()); }
+  int num_states() const { return 3 * static_cast<int>(points_.size() * half_spaces_.size()) + shapes_.num_states(); }
+  const std::vector<ContactShape>& shapes() const { return shapes_.shapes(); }
+  const ShapeContact& shape_contact() const { return shapes_; }
   /// First entry in s of the state of point i against half-space h.
   int state_index(int point, int half_space) const {
     return 3 * (point * static_cast<int>(half_spaces_.size()) + half_space);
@@ -58,6 +70,7 @@ class SoftContact {
   std::vector<ContactPoint> points_;
   std::vector<HalfSpace> half_spaces_;
   SoftContactModel model_;
+  ShapeContact shapes_;
 };
 
 #define ROBODYN_DECLARE_SOFT_CONTACT(T)                                                          \

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cmath>
+#include <type_traits>
 
 #include "robodyn/contact/soft_contact.h"
 
@@ -65,6 +66,8 @@ int SoftContact::compute(MechanismState<T>& state, std::span<Force<T>> wrenches,
       wrenches[point.body] += Force<T>::at_point(p, f);
     }
   }
+  // Shapes are evaluated in double only (MechanismOde refuses other scalars with shapes).
+  if constexpr (std::is_same_v<T, double>) in_contact += shapes_.compute(state, wrenches, sdot);
   return in_contact;
 }
 
@@ -82,6 +85,7 @@ void SoftContact::reset_separated_states(MechanismState<T>& state) const {
         s.template segment<3>(state_index(i, h)).setZero();
     }
   }
+  if constexpr (std::is_same_v<T, double>) shapes_.reset_separated_states(state);
 }
 
 }  // namespace robodyn

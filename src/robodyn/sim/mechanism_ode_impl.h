@@ -25,6 +25,9 @@ MechanismOde<T>::MechanismOde(const Mechanism& mechanism, const SoftContact* con
       wrenches_(mechanism.num_bodies()) {
   if (contact && &contact->mechanism() != &mechanism)
     throw Error("MechanismOde: the soft contact was set up for another mechanism");
+  if constexpr (!std::is_same_v<T, double>)
+    if (contact && !contact->shapes().empty())
+      throw Error("MechanismOde: contact with collision shapes is evaluated in double only ('" + mechanism.name() + "')");
   state_.resize_s(ns_);
   for (const Joint& j : mechanism.joints()) {
     if (j.type == JointType::revolute || j.type == JointType::prismatic) one_dof_joints_.push_back(j.child - 1);

@@ -7,6 +7,7 @@
 //               make_integrator(kind, ode, options), integrator_kind_from_name.
 // Standing:     PdHoldController, make_pd_hold (PD + stance feed-forward),
 //               set_atlas_nominal_configuration, place_on_ground.
+// Ground:       contact_from_model (points and/or collision shapes), lowest_contact.
 // Simulation:   simulate(state, final_time, controller, options) → SimulationResult
 //               (Trajectory t, q, v, s; status and message; steps; wall time).
 // Recording:    TrajectoryWriter, write_trajectory, read_trajectory (CSV / JSON lines).
@@ -14,6 +15,7 @@
 
 #include "robodyn/sim/controller.h"
 #include "robodyn/sim/dormand_prince.h"
+#include "robodyn/sim/ground_contact.h"
 #include "robodyn/sim/integrator.h"
 #include "robodyn/sim/mechanism_ode.h"
 #include "robodyn/sim/munthe_kaas.h"

@@ -6,6 +6,7 @@
 
 #include "robodyn/common/error.h"
 #include "robodyn/dynamics/momentum.h"
+#include "robodyn/sim/ground_contact.h"
 
 namespace robodyn {
 
@@ -45,11 +46,10 @@ void place_on_ground(MechanismState<double>& state, const SoftContact& contact) 
   if (m.num_joints() == 0 || m.joint(0).type != JointType::floating)
     throw Error("place_on_ground: '" + m.name() + "' has no floating base (root joint '" +
                 (m.num_joints() ? m.joint(0).name : std::string("none")) + "')");
-  if (contact.points().empty()) throw Error("place_on_ground: no contact points");
-  const Eigen::Matrix3Xd p = contact_point_positions(state, contact);
-  const double lowest = p.row(2).minCoeff();
-  int touching = 0;
-  for (int i = 0; i < p.cols(); ++i) touching += p(2, i) < lowest + 1e-3;
+  const LowestContact low = lowest_contact(state, contact);
+  if (low.count == 0) throw Error("place_on_ground: no contact points or moving contact shapes");
+  const double lowest = low.height;
+  const int touching = low.count;
   const auto& law = contact.model().normal;
   const double weight = m.total_mass() * m.gravity().norm();
   const double z = std::pow(weight / (touching * law.k), 1.0 / law.n);

@@ -14,9 +14,10 @@ namespace robodyn {
 /// lacks are skipped; returns how many of the 12 named joints were set.
 int set_atlas_nominal_configuration(MechanismState<double>& state);
 
-/// Moves the floating base vertically so the lowest contact point sits at the static
-/// penetration z with k zⁿ = m g / (points at that height) against the ground z = 0; v = 0.
-/// robodyn::Error if the root joint is not floating or there are no contact points.
+/// Moves the floating base vertically so the lowest contact point (or shape feature,
+/// lowest_contact) sits at the static penetration z with k zⁿ = m g / (features at that height)
+/// against the ground z = 0; v = 0. robodyn::Error if the root joint is not floating or
+/// nothing can touch.
 void place_on_ground(MechanismState<double>& state, const SoftContact& contact);
 
 /// World positions of the contact points (3 × points).
