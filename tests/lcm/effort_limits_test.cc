@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
+#include "robodyn/lcm/lcm.h"
 #include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/sim/sim.h"
 #include "models_dir.h"
@@ -88,6 +90,87 @@ TEST(EffortLimits, MissingLimitsMeanUnlimited) {
   const VecX<double> limits = effort_limits(m);
   ASSERT_EQ(limits.size(), 2);
   EXPECT_TRUE(std::isinf(limits[0]) && std::isinf(limits[1]));
+}
+
+// Issue 22: kp = 1e300 in an LCM command is finite, passes the codec's checks, and its law gives
+// ±inf or NaN torques (1e300 · 1e300 · 0.1, inf − inf) that passed the effort limits (NaN
+// compares false) and surfaced as a "diverged" run. The plant rejects them: status
+// controller_failure naming the joint, the state before the step kept finite.
+TEST(EffortLimits, AHugeFiniteLcmGainIsRejectedNotApplied) {
+  AtlasScene scene;
+  const Mechanism& m = scene.mechanism;
+  const lcm::BotCoreCodec codec(m);
+  bot_core::atlas_command_t msg;
+  codec.init_command_message(msg);
+  for (int i = 0; i < codec.num_joints(); ++i) {
+    msg.position[i] = 1e300;  // the error e is 1e300 and kp · e overflows
+    msg.k_q_p[i] = 1e300;
+    msg.k_qd_p[i] = -1e300;
+    msg.velocity[i] = 1e300;  // kp · e + kd · (v - qd): inf - inf = NaN
+    msg.k_effort[i] = 255;
+  }
+  ASSERT_NO_THROW(codec.check_command(msg));  // every field is finite: nothing to refuse yet
+  FunctionController<double> forged([&](double, MechanismState<double>& s, VecX<double>& tau) {
+    codec.apply_command(msg, s, VecX<double>::Zero(m.nv()), 1.0 / 300.0, tau);
+  });
+  PeriodicController<double> at_300Hz(1.0 / 300.0, forged, m.nv());
+  SaturatingController plant(at_300Hz, m);
+  SimulationOptions<double> o;
+  o.integrator = IntegratorKind::rk4;
+  o.integrator_options.dt = 1.0 / 600.0;
+  o.contact = &scene.contact;
+  MechanismState<double> s = scene.state;
+  const auto r = simulate(s, 0.1, &plant, o);
+  EXPECT_EQ(r.status, SimulationStatus::controller_failure) << r.message;
+  EXPECT_NE(r.message.find("non-finite torque on " + m.v_names()[6]), std::string::npos) << r.message;
+  EXPECT_EQ(r.final_time, 0.0);
+  EXPECT_TRUE(s.q().allFinite() && s.v().allFinite());
+  EXPECT_EQ(plant.max_effort_ratio(), 0.0);  // nothing non-finite was counted as applied
+}
+
+// The same for a controller without effort limits (the Acrobot has none) and for each kind of
+// non-finite value, through every integrator family: no limit to saturate at, still rejected.
+TEST(EffortLimits, NonFiniteTorquesAreRejectedWithoutLimitsToo) {
+  const Mechanism m = mechanism_from_urdf(std::string(ROBODYN_MODELS_DIR) + "/rbd_test_urdf/Acrobot.urdf");
+  for (const double bad : {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                           std::numeric_limits<double>::quiet_NaN()}) {
+    for (const IntegratorKind kind : {IntegratorKind::rk4, IntegratorKind::dormand_prince, IntegratorKind::rosenbrock2}) {
+      FunctionController<double> broken([&](double t, MechanismState<double>&, VecX<double>& tau) {
+        tau.setZero();
+        if (t >= 0.05) tau[1] = bad;
+      });
+      SimulationOptions<double> o;
+      o.integrator = kind;
+      o.integrator_options.dt = 1e-3;
+      MechanismState<double> s(m);
+      s.set_q((VecX<double>(2) << 0.3, -0.2).finished());
+      const auto r = simulate(s, 0.2, &broken, o);
+      EXPECT_EQ(r.status, SimulationStatus::controller_failure) << bad << " " << r.message;
+      EXPECT_NE(r.message.find("non-finite torque on " + m.v_names()[1]), std::string::npos) << r.message;
+      // The run ends at the start of the step whose evaluation met the bad torque (an adaptive
+      // step may have started well before 0.05 s).
+      EXPECT_GT(r.final_time, 0.0);
+      EXPECT_LE(r.final_time, 0.05);
+      EXPECT_TRUE(s.q().allFinite() && s.v().allFinite());
+    }
+  }
+}
+
+// A huge but finite request is not rejected: it saturates at the limit, as before.
+TEST(EffortLimits, AHugeFiniteTorqueSaturates) {
+  AtlasScene scene;
+  const Mechanism& m = scene.mechanism;
+  FunctionController<double> huge([](double, MechanismState<double>&, VecX<double>& tau) {
+    tau.setConstant(-1e300);
+    tau.head<6>().setZero();
+  });
+  SaturatingController plant(huge, m);
+  VecX<double> tau(m.nv());
+  plant.compute(0.0, scene.state, tau);
+  const VecX<double> limits = effort_limits(m);
+  for (int i = 6; i < m.nv(); ++i) EXPECT_EQ(tau[i], -limits[i]) << m.v_names()[i];
+  EXPECT_EQ(plant.max_effort_ratio(), 1.0);
+  EXPECT_EQ(plant.saturated_ticks(), 1);
 }
 
 }  // namespace

@@ -151,7 +151,8 @@ TEST(Events, MissingFunctionIsAnError) {
 
 TEST(Simulate, NotANumberStopsTheRunAndKeepsTheTrajectorySoFar) {
   const Mechanism m = mechanism_from_urdf(std::string(ROBODYN_MODELS_DIR) + "/rbd_test_urdf/Acrobot.urdf");
-  // A controller that breaks at t = 0.0503 s (as a bad division would): τ becomes NaN.
+  // A controller that breaks at t = 0.0503 s (as a bad division would): τ becomes NaN, which
+  // the plant's actuators reject (issue 22: it used to pass and come back as a diverged state).
   FunctionController<double> breaks([](double t, MechanismState<double>&, VecX<double>& tau) {
     if (t >= 0.0503) tau.setConstant(std::nan(""));
   });
@@ -161,8 +162,8 @@ TEST(Simulate, NotANumberStopsTheRunAndKeepsTheTrajectorySoFar) {
   options.integrator = IntegratorKind::rk4;
   options.integrator_options.dt = 1e-3;
   const auto r = simulate<double>(state, 1.0, &breaks, options);
-  ASSERT_EQ(r.status, SimulationStatus::diverged);
-  EXPECT_NE(r.message.find("is not finite"), std::string::npos) << r.message;
+  ASSERT_EQ(r.status, SimulationStatus::controller_failure) << r.message;
+  EXPECT_NE(r.message.find("non-finite torque on shoulder (NaN)"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("last good state kept at t = 0.05"), std::string::npos) << r.message;
   EXPECT_NEAR(r.final_time, 0.05, 1e-12);
   // Samples every 10 ms up to the last good state, all finite.

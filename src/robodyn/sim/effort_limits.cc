@@ -26,10 +26,11 @@ void SaturatingController::compute(double t, MechanismState<double>& state, VecX
   inner_->compute(t, state, tau);
   double requested = 0.0;
   for (int i = 0; i < static_cast<int>(tau.size()); ++i) {
-    if (!std::isfinite(limits_[i])) continue;
+    // A non-finite request is not saturated to a limit but left for the plant to reject
+    // (mechanism_ode_impl.h): clamping inf would hide a broken gain, and NaN has no sign.
+    if (!std::isfinite(limits_[i]) || !std::isfinite(tau[i])) continue;
     requested = std::max(requested, std::abs(tau[i]) / limits_[i]);
-    tau[i] =
-        std::clamp(tau[i], -limits_[i], limits_[i]);  // NaN stays NaN: the run diverges, visibly
+    tau[i] = std::clamp(tau[i], -limits_[i], limits_[i]);
     max_applied_ = std::max(max_applied_, std::abs(tau[i]) / limits_[i]);
   }
   max_requested_ = std::max(max_requested_, requested);

@@ -37,7 +37,8 @@ class MechanismOde {
   void set_state(const VecX<T>& x);
   void get_state(VecX<T>& x) const;
 
-  /// xdot ← f(t, x). Returns false if the controller reported a failure.
+  /// xdot ← f(t, x). Returns false if the controller reported a failure or asked for a
+  /// non-finite torque (rejected, non_finite_torque_index()).
   bool derivatives(double t, const VecX<T>& x, VecX<T>& xdot);
   /// The τ and contact wrenches of the last evaluation.
   const VecX<T>& tau() const { return tau_; }
@@ -48,6 +49,11 @@ class MechanismOde {
   LoopConstraintOptions& loop_options() { return loop_options_; }
   const ConstrainedDynamicsWorkspace<T>* loop_workspace() const { return loops_.get(); }
   long evaluations() const { return evaluations_; }
+  /// The first non-finite torque the controller asked for (rejected: derivatives() returned
+  /// false): its v index (-1: none yet), value and time.
+  int non_finite_torque_index() const { return bad_torque_index_; }
+  double non_finite_torque_value() const { return bad_torque_value_; }
+  double non_finite_torque_time() const { return bad_torque_time_; }
 
  private:
   const Mechanism* mechanism_;
@@ -63,6 +69,10 @@ class MechanismOde {
   LoopConstraintOptions loop_options_;
   int contacts_ = 0;
   long evaluations_ = 0;
+  int bad_torque_index_ = -1;
+  double bad_torque_value_ = 0.0, bad_torque_time_ = 0.0;
+
+  bool accept_torque(double t);
 };
 
 /// q̇ (nq) from q and v for every joint of `mechanism` (joint_kinematics.h's map).

@@ -2,8 +2,10 @@
 // instantiations in mechanism_ode.cc and by users who need other scalar types (docs/design.md#generic-scalars).
 #pragma once
 
+#include <cmath>
 #include <type_traits>
 
+#include "robodyn/common/dual.h"
 #include "robodyn/common/error.h"
 #include "robodyn/dynamics/forward_dynamics.h"
 #include "robodyn/model/joint_kinematics.h"
@@ -58,7 +60,11 @@ bool MechanismOde<T>::derivatives(double t, const VecX<T>& x, VecX<T>& xdot) {
   ++evaluations_;
   set_state(x);
   tau_.setZero();
-  if (controller_) controller_->compute(t, state_, tau_);
+  bool ok = true;
+  if (controller_) {
+    controller_->compute(t, state_, tau_);
+    ok = accept_torque(t);
+  }
   for (Force<T>& w : wrenches_) w = Force<T>();
   contacts_ = 0;
   if (contact_) contacts_ = contact_->compute(state_, std::span<Force<T>>(wrenches_), xdot.tail(ns_));
@@ -88,7 +94,29 @@ bool MechanismOde<T>::derivatives(double t, const VecX<T>& x, VecX<T>& xdot) {
     velocity_to_configuration_derivative(joint, q.data() + joint.q_index, v.data() + joint.v_index,
                                          xdot.data() + joint.q_index);
   }
-  return !(controller_ && controller_->failed());
+  return ok && !(controller_ && controller_->failed());
+}
+
+// The plant's actuators take no non-finite torque: a huge finite gain (kp = 1e300 in an LCM
+// command or in Python PD gains) gives ±inf or NaN, which passes every effort limit (NaN compares
+// false) and would surface one step later as a "diverged" state blamed on the step size. The
+// first such τ is kept for the status message; the entry is zeroed so the rest of this
+// evaluation stays finite, and the false return ends the step (simulate reports it).
+template <typename T>
+bool MechanismOde<T>::accept_torque(double t) {
+  bool ok = true;
+  for (int i = 0; i < nv_; ++i) {
+    const double value = value_of(tau_[i]);
+    if (std::isfinite(value)) continue;
+    if (bad_torque_index_ < 0) {
+      bad_torque_index_ = i;
+      bad_torque_value_ = value;
+      bad_torque_time_ = t;
+    }
+    tau_[i] = T(0.0);
+    ok = false;
+  }
+  return ok;
 }
 
 template <typename T>

@@ -236,7 +236,15 @@ SimulationResult<T> simulate(MechanismState<T>& state, double final_time, Contro
     x_prev = x;
     const double h = integrator->step(t, x, target - t);
     if (h <= 0) {
-      if (controller && controller->failed()) {
+      if (ode.non_finite_torque_index() >= 0) {
+        std::ostringstream msg;
+        msg << "controller failure at t = " << ode.non_finite_torque_time() << " s: the controller asked for a "
+            << "non-finite torque on " << m.v_names()[ode.non_finite_torque_index()] << " ("
+            << (std::isnan(ode.non_finite_torque_value()) ? "NaN" : ode.non_finite_torque_value() > 0 ? "+inf" : "-inf")
+            << "); the actuators reject it (a huge gain?); last good state kept at t = " << t << " s";
+        out.status = SimulationStatus::controller_failure;
+        out.message = msg.str();
+      } else if (controller && controller->failed()) {
         out.status = SimulationStatus::controller_failure;
         out.message = std::string("controller failure at t = ") + std::to_string(t) + " s: " + controller->message();
       } else {
