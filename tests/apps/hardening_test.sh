@@ -51,19 +51,29 @@ grep -q nan "$tmp/out" && fail "huge inputs printed nan"
 expect 1 "partial" -- "$robodyn" simulate "$atlas" --ground --controller pd-hold --duration 2 --record /dev/full
 grep -q "recorded" "$tmp/out" && fail "/dev/full reported as recorded"
 
-# SIGTERM mid-run: honoured within a step, the summary printed, the CSV complete to its last line.
-"$robodyn" simulate "$atlas" --ground --controller pd-hold --duration 60 --realtime 1 --sample 0.01 \
-  --record "$tmp/run.csv" --json >"$tmp/sig.json" 2>"$tmp/sig.err" &
-pid=$!
-sleep 2
-kill -TERM $pid
-start=$(date +%s%N)
-wait $pid
-code=$?
-elapsed_ms=$((($(date +%s%N) - start) / 1000000))
-[[ $code == 143 ]] || fail "SIGTERM: exit $code, expected 143 — $(head -c 300 "$tmp/sig.err")"
-((elapsed_ms < 3000)) || fail "SIGTERM took ${elapsed_ms} ms to be honoured"
-node -e "
+# SIGINT and SIGTERM mid-run (docs/cli.md, "Signals and recordings"): honoured within a step,
+# the summary printed, exit 130 / 143, and the recording complete to its last line — for
+# `simulate --record` (the trajectory CSV) and `balance` (its --cycle-log, one time per tick).
+# interrupt SIGNAL CODE OUT ERR -- command…: starts it, signals it after 2 s, checks the exit code
+# and that it ended within 3 s of the signal.
+interrupt() {
+  local signal=$1 code=$2 out=$3 err=$4
+  shift 5
+  "$@" >"$out" 2>"$err" &
+  local pid=$!
+  sleep 2
+  kill -"$signal" $pid
+  local start=$(date +%s%N)
+  wait $pid
+  local got=$?
+  local elapsed_ms=$((($(date +%s%N) - start) / 1000000))
+  [[ $got == "$code" ]] || fail "SIG$signal: exit $got, expected $code: $* — $(head -c 300 "$err")"
+  ((elapsed_ms < 3000)) || fail "SIG$signal took ${elapsed_ms} ms to be honoured: $*"
+}
+for sig in TERM:143 INT:130; do
+  interrupt "${sig%:*}" "${sig#*:}" "$tmp/sig.json" "$tmp/sig.err" -- "$robodyn" simulate "$atlas" --ground \
+    --controller pd-hold --duration 60 --realtime 1 --sample 0.01 --record "$tmp/run.csv" --json
+  node -e "
 const fs = require('fs');
 const d = JSON.parse(fs.readFileSync('$tmp/sig.json', 'utf8'));
 const lines = fs.readFileSync('$tmp/run.csv', 'utf8').split('\n');
@@ -74,5 +84,21 @@ const last_t = Number(body[body.length - 1].split(',')[0]);
 if (d.status !== 'interrupted') { console.error('status ' + d.status); process.exit(1); }
 if (!(d.final_time > 0.5) || Math.abs(last_t - d.final_time) > 0.0101) {
   console.error('samples lost: last sample ' + last_t + ' s, final time ' + d.final_time + ' s'); process.exit(1); }
-" || fail "SIGTERM recording"
+" || fail "SIG${sig%:*}: simulate --record"
+
+  interrupt "${sig%:*}" "${sig#*:}" "$tmp/bal.json" "$tmp/bal.err" -- "$robodyn" balance --headless --duration 60 \
+    --realtime 1 --cycle-log "$tmp/cycles.txt" --json
+  node -e "
+const fs = require('fs');
+const d = JSON.parse(fs.readFileSync('$tmp/bal.json', 'utf8'));
+const text = fs.readFileSync('$tmp/cycles.txt', 'utf8');
+const lines = text.split('\n');
+if (lines[lines.length - 1] !== '') { console.error('last line not terminated'); process.exit(1); }
+const times = lines.slice(0, -1).map(Number);
+if (times.some(x => !Number.isFinite(x) || x < 0)) { console.error('a cycle time is not a number'); process.exit(1); }
+if (d.status !== 'interrupted') { console.error('status ' + d.status); process.exit(1); }
+if (!(d.final_time > 0.5) || times.length !== d.controller_ticks) {
+  console.error(times.length + ' cycle times for ' + d.controller_ticks + ' ticks at t = ' + d.final_time); process.exit(1); }
+" || fail "SIG${sig%:*}: balance --cycle-log"
+done
 echo "hardening_test: all checks passed"

@@ -2,7 +2,6 @@
 // every EST_ROBOT_STATE, runs the balancing controller on it and answers with a pure-torque
 // ATLAS_COMMAND of the same utime. Exits on the simulator's stop message, on SIGINT/SIGTERM,
 // or when the states stop (the simulator is gone); prints a one-line summary on stderr.
-#include <csignal>
 #include <cstdio>
 
 #include "apps/robodyn/command_registry.h"
@@ -13,12 +12,10 @@ namespace {
 
 using namespace robodyn;
 
-volatile std::sig_atomic_t g_stop = 0;
-
 void run(const scenarios::BalanceControllerOptions& o) {
-  std::signal(SIGINT, [](int) { g_stop = 1; });
-  std::signal(SIGTERM, [](int) { g_stop = 1; });
-  const nlohmann::json r = scenarios::run_balance_controller(o, &g_stop);
+  // SIGINT/SIGTERM reach the node through main's process-wide request (common/interrupt.h); main
+  // then exits 130/143 after this summary, as every command does (docs/cli.md).
+  const nlohmann::json r = scenarios::run_balance_controller(o, nullptr);
   const auto& c = r["controller_compute_us"];
   std::fprintf(stderr,
                "balance-controller: %s; %ld states (%ld skipped, %ld missing, %ld rejected), %ld commands, %ld "

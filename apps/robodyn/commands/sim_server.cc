@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "apps/robodyn/command_registry.h"
+#include "apps/robodyn/exit_codes.h"
 #include "robodyn/common/error.h"
 #include "robodyn/scenarios/balance_run.h"
 
@@ -47,6 +48,7 @@ void setup(CLI::App& app) {
     o.quiet = true;
     const nlohmann::json doc = scenarios::run_balance(o);
     std::cout << doc.dump(2) << "\n";
+    if (doc["status"] == "interrupted") throw cli::ExitWith(cli::interrupted_exit_code());
     if (doc["status"] != "completed")
       throw Error("sim-server: " + doc["status"].get<std::string>() + ": " + doc["message"].get<std::string>());
   });

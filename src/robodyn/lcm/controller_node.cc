@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "robodyn/common/error.h"
+#include "robodyn/common/interrupt.h"
 #include "robodyn/lcm/bounded_decode.h"
 #include "robodyn/lcm/channels.h"
 
@@ -168,7 +169,9 @@ NodeExit ControllerNode::run(const volatile std::sig_atomic_t* stop_requested) {
   auto last = Clock::now();
   while (true) {
     if (stop_) return NodeExit::stop_message;
-    if (stop_requested && *stop_requested) return NodeExit::stop_requested;
+    // The flag of a caller, or SIGINT/SIGTERM through the process-wide request the robodyn
+    // command line installs (common/interrupt.h), so the command exits 130/143 like the others.
+    if ((stop_requested && *stop_requested) || interrupt_requested()) return NodeExit::stop_requested;
     if (spin_once(100)) {
       last = Clock::now();
       continue;

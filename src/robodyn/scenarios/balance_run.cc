@@ -7,7 +7,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -33,7 +32,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 using json = nlohmann::json;
-volatile std::sig_atomic_t g_interrupted = 0;
 
 // The in-process controller's own compute time at each tick.
 class TimedController : public Controller<double> {
@@ -274,9 +272,6 @@ json run_balance(const BalanceRunOptions& o) {
   std::ostream& info = o.quiet ? std::cerr : std::cout;
   std::optional<LivePlayback> playback;
   if (o.view) playback.emplace(scene.mechanism, state, o.port, info);
-  g_interrupted = 0;
-  auto old_int = std::signal(SIGINT, [](int) { g_interrupted = 1; });
-  auto old_term = std::signal(SIGTERM, [](int) { g_interrupted = 1; });
   // Resident memory after a second of running (liblcm's buffers and the code's first use are
   // in by then), and at the end: flat memory means these two agree.
   long memory_start = -1;
@@ -284,7 +279,9 @@ json run_balance(const BalanceRunOptions& o) {
     if (memory_start < 0 && t >= std::min(1.0, 0.5 * o.duration)) memory_start = resident_memory_kb();
     monitor.update(s);
     if (playback) playback->on_sample(t, s);
-    return !g_interrupted;
+    // SIGINT/SIGTERM: simulate() itself checks the process-wide request at every step
+    // (common/interrupt.h), ends with status "interrupted", and the command exits 130/143.
+    return true;
   };
   const auto result = simulate<double>(state, o.duration, controller, so);
   const long memory_end = resident_memory_kb();
@@ -354,9 +351,7 @@ json run_balance(const BalanceRunOptions& o) {
     write_cycle_log(o.cycle_log, side.link ? side.link->round_trip_times() : side.timed->times());
     doc["cycle_log"] = o.cycle_log;
   }
-  if (playback) playback->finish(state, o.linger, &g_interrupted);
-  std::signal(SIGINT, old_int);
-  std::signal(SIGTERM, old_term);
+  if (playback) playback->finish(state, o.linger);
   return doc;
 }
 

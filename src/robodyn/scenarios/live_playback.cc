@@ -2,6 +2,8 @@
 
 #include <thread>
 
+#include "robodyn/common/interrupt.h"
+
 namespace robodyn::scenarios {
 
 namespace {
@@ -36,8 +38,7 @@ void LivePlayback::on_sample(double t, MechanismState<double>& state) {
   }
 }
 
-void LivePlayback::finish(MechanismState<double>& state, double linger,
-                          const volatile std::sig_atomic_t* interrupted) {
+void LivePlayback::finish(MechanismState<double>& state, double linger) {
   if (anim_t_.size() < 2) return;
   robot_.set_configuration(state);
   vis_.set_animation(robot_.animation(anim_t_, anim_q_, 30.0));
@@ -45,7 +46,7 @@ void LivePlayback::finish(MechanismState<double>& state, double linger,
     *info_ << "viewer: the run plays as an animation at " << vis_.url()
            << (linger < 0 ? " (Ctrl-C to quit)" : "") << std::endl;
     const auto start = std::chrono::steady_clock::now();
-    while (!*interrupted && (linger < 0 || std::chrono::steady_clock::now() - start <
+    while (!interrupt_requested() && (linger < 0 || std::chrono::steady_clock::now() - start <
                                                std::chrono::duration<double>(linger)))
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }

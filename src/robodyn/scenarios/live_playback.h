@@ -4,7 +4,6 @@
 #pragma once
 
 #include <chrono>
-#include <csignal>
 #include <ostream>
 #include <vector>
 
@@ -22,8 +21,8 @@ class LivePlayback {
   void on_sample(double t, MechanismState<double>& state);
   /// After the run: the final state, the animation, then serves it for `linger` seconds (−1:
   /// until *interrupted becomes non-zero; 0: not at all).
-  void finish(MechanismState<double>& state, double linger,
-              const volatile std::sig_atomic_t* interrupted);
+  /// Lingers until SIGINT/SIGTERM (common/interrupt.h) or `linger` seconds (< 0: forever).
+  void finish(MechanismState<double>& state, double linger);
   std::string url() const { return vis_.url(); }
 
  private:
