@@ -14,6 +14,9 @@ foreach(folder IN LISTS ROBODYN_MODULES ITEMS apps peers install)
   add_subdirectory(${folder})
 endforeach()
 
+# The fuzz targets' corpora, replayed by CTest without libFuzzer (tests/fuzz/replay.cmake).
+include(fuzz/replay.cmake)
+
 # Layering (docs/design.md#layers): no module includes a header of a higher layer.
 add_test(NAME layering COMMAND ${PROJECT_SOURCE_DIR}/tools/check-layering ${PROJECT_SOURCE_DIR}/src/robodyn)
 # …and the checker itself refuses upward includes (the scenarios layer included).

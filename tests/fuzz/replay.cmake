@@ -1,0 +1,26 @@
+# The libFuzzer targets' corpora replayed in every normal build (g++ or clang, no libFuzzer):
+# each tests/fuzz/<name>_fuzzer.cc linked with replay_main.cc into fuzz_<name>_replay, run by
+# CTest on tests/fuzz/corpus/<name>/ (the URDF target on the corpus folder's own files). The
+# fuzzers themselves are tests/fuzz/CMakeLists.txt (ROBODYN_FUZZERS=ON, tools/fuzz).
+set(_fuzz_dir ${PROJECT_SOURCE_DIR}/tests/fuzz)
+set(_fuzz_libs_urdf robodyn_model)
+set(_fuzz_libs_qps robodyn_qp)
+set(_fuzz_libs_state_file robodyn_sim)
+set(_fuzz_libs_msgpack robodyn_viz)
+set(_fuzz_libs_lcm robodyn_lcm robodyn_model)
+foreach(target IN ITEMS urdf qps state_file msgpack lcm)
+  add_executable(fuzz_${target}_replay ${_fuzz_dir}/${target}_fuzzer.cc ${_fuzz_dir}/replay_main.cc)
+  target_include_directories(fuzz_${target}_replay PRIVATE ${_fuzz_dir})
+  target_link_libraries(fuzz_${target}_replay PRIVATE ${_fuzz_libs_${target}})
+  if(target STREQUAL "urdf")
+    set(_corpus ${_fuzz_dir}/corpus)
+  else()
+    set(_corpus ${_fuzz_dir}/corpus/${target})
+  endif()
+  add_test(NAME fuzz.${target}_corpus_replay COMMAND fuzz_${target}_replay ${_corpus})
+  set_tests_properties(fuzz.${target}_corpus_replay PROPERTIES TIMEOUT 120 LABELS unit)
+  if(NOT TARGET robodyn_unit_tests)
+    add_custom_target(robodyn_unit_tests)
+  endif()
+  add_dependencies(robodyn_unit_tests fuzz_${target}_replay)
+endforeach()
