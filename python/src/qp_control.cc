@@ -3,6 +3,8 @@
 // QP expressions use Python operators: Variable and AffineExpr combine with +, -, unary -,
 // scalar *, matrix @ (ndarray @ x), and compare with >=, <=, == into constraints. Their
 // __array_ufunc__ is None so numpy hands `A @ x` and `2.0 * x` back to these types.
+#include <utility>
+
 #include "bindings.h"
 #include "robodyn/control/control.h"
 #include "robodyn/qp/qp.h"
@@ -169,7 +171,12 @@ void init_qp_impl(py::module_& m) {
       .def(py::init([](ProblemBuilder& b, bool presolve) {
              ProblemOptions o;
              o.presolve = presolve;
-             return new Problem(std::move(b), o);
+             // The builder is consumed. What a move leaves behind (its variable count without
+             // its objective and clock) crashed a second Problem(b) (the Python argument fuzz):
+             // the Python object becomes a fresh, empty builder instead, whose checks refuse the
+             // old variables.
+             ProblemBuilder taken = std::exchange(b, ProblemBuilder());
+             return new Problem(std::move(taken), o);
            }),
            py::arg("builder"), py::arg("presolve") = true, "Freezes the builder (which is consumed).")
       .def("solve", [](Problem& p) { return std::string(to_string(p.solve().status)); },

@@ -79,3 +79,40 @@ def test_resize_s_bounds_and_stale_views(atlas):
     with pytest.raises(ValueError):
         old[0] = 1.0
     assert np.all(old == 7.0) and np.all(state.s == 0.0) and state.s.flags.writeable
+
+
+def test_huge_pd_gains_give_a_controller_failure_not_a_nan_state(acrobot_path):
+    # Issue 22: kp = 1e300 is a finite number, but kp * (q* - q) + kd * (0 - v) overflows to
+    # inf / NaN, which used to pass the actuators and come back as a "diverged" state blamed on
+    # the step. The plant rejects the torque and says why.
+    acrobot = rd.Mechanism.from_urdf(acrobot_path)
+    state = rd.MechanismState(acrobot)
+    state.q = np.array([0.3, -0.2])
+    kp, kd, target = 1e300, 1e300, np.array([1e300, -1e300])
+
+    def pd(t, s, tau):
+        with np.errstate(over="ignore", invalid="ignore"):
+            tau[:] = kp * (target - s.q) - kd * s.v - kp * target
+
+    r = rd.simulate(state, 0.1, rd.FunctionController(acrobot, pd), dt=1e-3)
+    assert r.status == "controller_failure", r.message
+    assert "non-finite torque on " + acrobot.v_names[0] in r.message
+    assert np.isfinite(state.q).all() and np.isfinite(state.v).all()
+
+
+def test_a_consumed_qp_builder_and_foreign_variables_are_refused():
+    # Found by the argument fuzz: Problem(b) moves the builder out; a second Problem(b) after
+    # b.add_variable() froze a half-moved builder and solve() crashed; value() of a variable of
+    # another problem read past the solution.
+    b = rd.qp.ProblemBuilder()
+    x = b.add_variable()
+    p = rd.qp.Problem(b)
+    assert b.num_variables == 0  # consumed: a fresh, empty builder
+    y = b.add_variables(3)
+    p2 = rd.qp.Problem(b)
+    assert p2.solve() == "optimal"
+    assert p.solve() == "optimal" and p.value(x).shape == (1,)
+    with pytest.raises(rd.Error, match="not one of this problem"):
+        p.value(y)
+    with pytest.raises(rd.Error):
+        rd.qp.Problem(b)  # consumed again: no variables

@@ -460,6 +460,10 @@ void Problem::fill_constraint_duals() {
 double Problem::objective_value() const { return solution_.objective + objective_constant_; }
 
 Eigen::VectorBlock<const Eigen::VectorXd> Problem::value(const Variable& v) const {
+  // A Variable of another builder indexes past this problem's x (found by the Python argument fuzz).
+  if (v.start() < 0 || v.size() < 0 || v.start() + v.size() > solution_.x.size())
+    throw Error("qp: variable [" + std::to_string(v.start()) + ", " + std::to_string(v.start() + v.size()) +
+                ") is not one of this problem's " + std::to_string(solution_.x.size()) + " variables");
   return solution_.x.segment(v.start(), v.size());
 }
 
