@@ -28,7 +28,8 @@ __all__ = ["Controller", "Push", "Contact", "Scenario", "run", "to_dataframe", "
 
 @dataclass
 class Controller:
-    """The balancing controller and its parameters (qp: the QP standing controller)."""
+    """The controller and its parameters (qp: the QP standing controller; pd-hold; none: zero
+    torque, a passive run)."""
     name: str = "qp"
     rate: float = 300.0
     com_kp: float = 10.0
@@ -64,8 +65,11 @@ class Contact:
 
 @dataclass
 class Scenario:
-    """One balancing run; urdf None is Atlas, q/v None the nominal stance at rest."""
+    """One run; urdf None is Atlas, q/v None the nominal stance at rest. ground False: the
+    model as its URDF says (fixed base), no contact, zero configuration (Monte-Carlo of a
+    pendulum with controller name "none")."""
     urdf: Optional[str] = None
+    ground: bool = True
     q: Optional[Sequence[float]] = None
     v: Optional[Sequence[float]] = None
     controller: Controller = field(default_factory=Controller)

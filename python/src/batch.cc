@@ -74,10 +74,11 @@ void read_contact(const py::dict& d, batch::ContactSettings& c) {
 
 Scenario scenario_from_dict(const py::dict& d) {
   Scenario s;
-  read_keys(d, "scenario", {"urdf", "q", "v", "controller", "push", "contact", "duration", "integrator", "dt",
+  read_keys(d, "scenario", {"urdf", "ground", "q", "v", "controller", "push", "contact", "duration", "integrator", "dt",
                             "record_trajectory", "sample_interval"},
             [&](const std::string& k, py::handle v) {
               if (k == "urdf") s.urdf = v.is_none() ? "" : v.cast<std::string>();
+              else if (k == "ground") s.ground = v.cast<bool>();
               else if (k == "q") s.q = v.is_none() ? std::vector<double>{} : v.cast<std::vector<double>>();
               else if (k == "v") s.v = v.is_none() ? std::vector<double>{} : v.cast<std::vector<double>>();
               else if (k == "controller") read_controller(v.cast<py::dict>(), s.controller);

@@ -118,3 +118,28 @@ def test_dask_survives_a_worker_killed_mid_run(atlas_path, cluster):
     runner.join(120)
     assert killed, "no task was ever seen running"
     assert deterministic(out["results"]) == deterministic(threaded)
+
+
+def test_monte_carlo_band_equals_the_sequential_one(models, cluster):
+    # The uncertainty notebook's Monte-Carlo band (double pendulum from N(theta0, 1 deg^2))
+    # through the batch runner on threads and on Dask: the same band as robodyn.simulate one
+    # run after the other, bit for bit (a passive scenario must take plain simulate()'s steps;
+    # a controller tick grid or another step would move the band).
+    import numpy as np
+    from robodyn import monte_carlo
+
+    _, client = cluster
+    urdf = str(models / "double_pendulum" / "double_pendulum.urdf")
+    draws = monte_carlo.draw_starts(np.radians([60.0, 30.0]), np.radians([1.0, 1.0]), 12, seed=3)
+    t0, mean0, sigma0 = monte_carlo.sequential_band(urdf, draws, 1.0)
+    assert len(t0) == 101 and sigma0[-1].min() > 1e-3  # a real band, not one run repeated
+    for results in (monte_carlo.run_pendulum(urdf, draws, 1.0, workers=2),
+                    monte_carlo.run_pendulum(urdf, draws, 1.0, client=client, chunk_size=5)):
+        t, mean, sigma = monte_carlo.band(results)
+        assert np.array_equal(t, t0)
+        assert np.array_equal(mean, mean0) and np.array_equal(sigma, sigma0)
+    # A run that did not complete is not averaged in silently.
+    bad = monte_carlo.run_pendulum(urdf, draws[:2], 1.0, dt=0.5)
+    bad[1] = dict(bad[1], status="diverged", message="made up")
+    with pytest.raises(ValueError, match="run 1"):
+        monte_carlo.band(bad)

@@ -16,7 +16,10 @@ namespace robodyn::batch {
 /// The balancing controller and its parameters. Two scenarios with equal settings share one
 /// controller inside a worker (the controller is built once and reset between runs).
 struct ControllerSettings {
-  std::string name = "qp";  ///< "qp" (momentum-based QP standing controller) or "pd-hold"
+  /// "qp" (momentum-based QP standing controller), "pd-hold" or "none" (zero torque: a
+  /// passive run, e.g. a Monte-Carlo over initial states; no ticks, so the steps are plain
+  /// simulate()'s)
+  std::string name = "qp";
   double rate = 300.0;      ///< controller ticks [Hz]
   // qp only (control/standing_controller.h has their meaning):
   double com_kp = 10.0;         ///< centre-of-mass PD stiffness [1/s²], critically damped
@@ -54,6 +57,10 @@ struct ContactSettings {
 
 struct Scenario {
   std::string urdf;  ///< empty: the Atlas model (scenarios::default_atlas_urdf)
+  /// true: the balancing scene (floating base on flat ground, contact at the model's
+  /// zero-radius collision spheres, nominal stance); false: the model as its URDF says (a
+  /// fixed base stays fixed), no contact, the zero configuration unless q is given.
+  bool ground = true;
   /// Initial coordinates (nq) and velocities (nv); empty: the nominal stance on the ground at
   /// rest. Given coordinates are used as they are (not placed on the ground).
   std::vector<double> q, v;

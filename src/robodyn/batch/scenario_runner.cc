@@ -3,10 +3,12 @@
 
 #include <cmath>
 #include <exception>
+#include <optional>
 
 #include "robodyn/common/error.h"
 #include "robodyn/control/standing_controller.h"
 #include "robodyn/dynamics/momentum.h"
+#include "robodyn/model/urdf_mechanism.h"
 #include "robodyn/scenarios/atlas_scene.h"
 #include "robodyn/sim/disturbance.h"
 #include "robodyn/sim/effort_limits.h"
@@ -20,18 +22,27 @@ SoftContactModel ContactSettings::model() const {
           {.mu = mu, .k = tangential_stiffness, .b = tangential_damping}};
 }
 
-// The reusable part of a run, for one (model, contact law, controller settings).
+// The reusable part of a run, for one (model, scene, contact law, controller settings). On
+// the ground it is the balancing scene (scenarios/atlas_scene.h: floating base, foot contact,
+// nominal stance); off it, the model as its URDF says (a fixed base stays fixed), no contact,
+// the zero configuration — the Monte-Carlo runs of a pendulum need nothing more.
 struct ScenarioRunner::Rig {
-  Rig(const std::string& urdf_path, const ContactSettings& contact_settings,
-      const ControllerSettings& controller_settings)
-      : urdf(urdf_path),
-        contact(contact_settings),
-        settings(controller_settings),
-        scene(urdf_path.empty() ? scenarios::default_atlas_urdf() : urdf_path,
-              contact_settings.model()),
-        state(scene.mechanism) {
-    state.resize_s(scene.contact.num_states());
+  explicit Rig(const Scenario& s)
+      : urdf(s.urdf),
+        ground(s.ground),
+        contact_settings(s.contact),
+        settings(s.controller),
+        atlas(s.ground ? std::make_unique<scenarios::AtlasScene>(model_path(s), s.contact.model()) : nullptr),
+        bare(s.ground ? nullptr : std::make_unique<Mechanism>(mechanism_from_urdf(model_path(s)))),
+        mechanism(atlas ? atlas->mechanism : *bare),
+        contact(atlas ? &atlas->contact : nullptr),
+        bare_nominal(mechanism),
+        nominal(atlas ? atlas->state : bare_nominal),
+        state(mechanism) {
+    bare_nominal.set_zero();
+    state.resize_s(contact ? contact->num_states() : 0);
     if (settings.name == "qp") {
+      if (!contact) throw Error("controller 'qp' balances on the ground; it needs ground = true");
       control::StandingControllerOptions o;
       o.pelvis = settings.pelvis;
       o.feet = settings.feet;
@@ -39,27 +50,35 @@ struct ScenarioRunner::Rig {
       o.pelvis_orientation = control::PdGains::critically_damped(settings.pelvis_kp);
       o.posture = {settings.posture_kp, settings.posture_kd};
       o.mu = settings.mu;
-      auto qp = std::make_unique<control::StandingController>(
-          scene.mechanism, scene.contact.points(), scene.state, o);
+      auto qp = std::make_unique<control::StandingController>(mechanism, contact->points(), nominal, o);
       standing = qp.get();
       controller = std::move(qp);
     } else if (settings.name == "pd-hold") {
       controller = std::make_unique<PdHoldController>(
-          make_pd_hold(scene.state, &scene.contact, {.frequency = settings.pd_frequency}));
-    } else {
-      throw Error("controller '" + settings.name + "'; expected one of: qp, pd-hold");
+          make_pd_hold(nominal, contact, {.frequency = settings.pd_frequency}));
+    } else if (settings.name != "none") {
+      throw Error("controller '" + settings.name + "'; expected one of: qp, pd-hold, none");
     }
   }
+  static std::string model_path(const Scenario& s) {
+    return s.urdf.empty() ? scenarios::default_atlas_urdf() : s.urdf;
+  }
   bool serves(const Scenario& s) const {
-    return s.urdf == urdf && s.contact == contact && s.controller == settings;
+    return s.urdf == urdf && s.ground == ground && s.contact == contact_settings && s.controller == settings;
   }
 
   std::string urdf;
-  ContactSettings contact;
+  bool ground;
+  ContactSettings contact_settings;
   ControllerSettings settings;
-  scenarios::AtlasScene scene;     // its state is the nominal stance, never simulated
-  MechanismState<double> state;    // the state each run simulates
-  std::unique_ptr<Controller<double>> controller;
+  std::unique_ptr<scenarios::AtlasScene> atlas;  // on the ground
+  std::unique_ptr<Mechanism> bare;               // off it
+  const Mechanism& mechanism;
+  const SoftContact* contact;                    // null off the ground
+  MechanismState<double> bare_nominal;
+  MechanismState<double>& nominal;  // the initial state when the scenario gives none, never simulated
+  MechanismState<double> state;     // the state each run simulates
+  std::unique_ptr<Controller<double>> controller;  // null for "none" (zero torque)
   control::StandingController* standing = nullptr;  // the controller, when it has a history
 };
 
@@ -69,7 +88,7 @@ ScenarioRunner::~ScenarioRunner() = default;
 ScenarioRunner::Rig& ScenarioRunner::rig_for(const Scenario& s) {
   if (!rig_ || !rig_->serves(s)) {
     rig_.reset();  // a failed build must not leave the previous rig looking valid
-    rig_ = std::make_unique<Rig>(s.urdf, s.contact, s.controller);
+    rig_ = std::make_unique<Rig>(s);
     ++rigs_built_;
   }
   return *rig_;
@@ -112,33 +131,45 @@ void set_initial_state(MechanismState<double>& state, const MechanismState<doubl
 }  // namespace
 
 ScenarioResult ScenarioRunner::simulate_on(Rig& rig, const Scenario& s) {
-  const Mechanism& m = rig.scene.mechanism;
+  const Mechanism& m = rig.mechanism;
   check_scenario(s, m);
-  set_initial_state(rig.state, rig.scene.state, s);
+  set_initial_state(rig.state, rig.nominal, s);
   if (rig.standing) rig.standing->reset();
   // The wrappers hold per-run counters, so they are made per run (a few small allocations per
-  // run, none per step).
+  // run, none per step). Without a controller there is no tick to wrap: the run is the plain
+  // simulate() of the model, step for step.
   const double period = 1.0 / s.controller.rate;
-  PeriodicController<double> periodic(period, *rig.controller, m.nv());
-  SaturatingController saturating(periodic, m);
+  std::optional<PeriodicController<double>> periodic;
+  std::optional<SaturatingController> saturating;
+  Controller<double>* controller = nullptr;
+  if (rig.controller) {
+    periodic.emplace(period, *rig.controller, m.nv());
+    saturating.emplace(*periodic, m);
+    controller = &*saturating;
+  }
   PushOptions push;
-  push.body = m.find_body(s.push.body);
-  push.force = Vec3<double>(s.push.force[0], s.push.force[1], s.push.force[2]);
-  push.point = Vec3<double>(s.push.point[0], s.push.point[1], s.push.point[2]);
-  push.start = s.push.start;
-  push.duration = s.push.duration;
-  PushDisturbance pushed(&saturating, push);
-  Controller<double>* controller =
-      push.force.isZero(0) ? static_cast<Controller<double>*>(&saturating) : &pushed;
+  std::optional<PushDisturbance> pushed;
+  const bool pushes = !Vec3<double>(s.push.force[0], s.push.force[1], s.push.force[2]).isZero(0);
+  // On the ground the push body is always checked (a typo fails even at zero force, as a sweep's
+  // first scenario often is); off it a passive model need not have the default "pelvis".
+  if (pushes || s.ground) push.body = m.find_body(s.push.body);
+  if (pushes) {
+    push.force = Vec3<double>(s.push.force[0], s.push.force[1], s.push.force[2]);
+    push.point = Vec3<double>(s.push.point[0], s.push.point[1], s.push.point[2]);
+    push.start = s.push.start;
+    push.duration = s.push.duration;
+    pushed.emplace(controller, push);
+    controller = &*pushed;
+  }
 
   SimulationOptions<double> so;
   so.integrator = integrator_kind_from_name(s.integrator);
   so.integrator_options.dt = s.dt > 0 ? s.dt : period / 2;
-  so.contact = &rig.scene.contact;
+  so.contact = rig.contact;
   so.sample_interval = s.sample_interval;
   so.record = s.record_trajectory;
   so.honour_interrupts = false;  // a batch is cancelled through its progress callback
-  StandingMonitor monitor(rig.state, &rig.scene.contact);
+  StandingMonitor monitor(rig.state, rig.contact);
   const double com_start = center_of_mass(rig.state).z();
   so.on_sample = [&monitor](double, MechanismState<double>& state) {
     monitor.update(state);
