@@ -92,10 +92,11 @@ TEST(EffortLimits, MissingLimitsMeanUnlimited) {
   EXPECT_TRUE(std::isinf(limits[0]) && std::isinf(limits[1]));
 }
 
-// Issue 22: kp = 1e300 in an LCM command is finite, passes the codec's checks, and its law gives
-// ±inf or NaN torques (1e300 · 1e300 · 0.1, inf − inf) that passed the effort limits (NaN
-// compares false) and surfaced as a "diverged" run. The plant rejects them: status
-// controller_failure naming the joint, the state before the step kept finite.
+// Issue 22: kp = 1e300 in an LCM command is finite, and its law gives ±inf or NaN torques
+// (1e300 · 1e300 · 0.1, inf − inf) that passed the effort limits (NaN compares false) and
+// surfaced as a "diverged" run. The codec refuses such a command (a forged packet is rejected
+// and counted, the previous command held); and should a law still overflow, the plant rejects
+// the torque: status controller_failure naming the joint, the state before the step kept finite.
 TEST(EffortLimits, AHugeFiniteLcmGainIsRejectedNotApplied) {
   AtlasScene scene;
   const Mechanism& m = scene.mechanism;
@@ -109,7 +110,30 @@ TEST(EffortLimits, AHugeFiniteLcmGainIsRejectedNotApplied) {
     msg.velocity[i] = 1e300;  // kp · e + kd · (v - qd): inf - inf = NaN
     msg.k_effort[i] = 255;
   }
-  ASSERT_NO_THROW(codec.check_command(msg));  // every field is finite: nothing to refuse yet
+  try {
+    codec.check_command(msg);
+    ADD_FAILURE() << "a command with kp = 1e300 was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("position[0] = "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("out of range"), std::string::npos) << e.what();
+  }
+  for (double& k : msg.k_q_p) k = 1e100;  // the largest accepted: the law stays finite
+  for (double& x : msg.position) x = 1e100;
+  for (double& k : msg.k_qd_p) k = -1e100;
+  for (double& x : msg.velocity) x = 1e100;
+  EXPECT_NO_THROW(codec.check_command(msg));
+  {
+    MechanismState<double> s = scene.state;
+    VecX<double> tau(m.nv());
+    codec.apply_command(msg, s, VecX<double>::Zero(m.nv()), 1.0 / 300.0, tau);
+    EXPECT_TRUE(tau.allFinite());
+  }
+  for (int i = 0; i < codec.num_joints(); ++i) {  // back to the overflowing law, past the codec
+    msg.position[i] = 1e300;
+    msg.k_q_p[i] = 1e300;
+    msg.k_qd_p[i] = -1e300;
+    msg.velocity[i] = 1e300;
+  }
   FunctionController<double> forged([&](double, MechanismState<double>& s, VecX<double>& tau) {
     codec.apply_command(msg, s, VecX<double>::Zero(m.nv()), 1.0 / 300.0, tau);
   });

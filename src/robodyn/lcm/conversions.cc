@@ -20,6 +20,21 @@ void check_finite(const Vector& values, int n, const char* what) {
       throw Error(std::string("atlas_command_t: ") + what + "[" + std::to_string(i) + "] is not finite");
 }
 
+// The command law (apply_command) adds eight products of two fields, or of a field and the
+// state; with every field within ±1e100 and the state too, each product stays below 1e200 and
+// the torque is finite. A larger value is no gain any actuator has: the command is refused
+// (counted as rejected, the previous one held) instead of letting one packet's overflow stop
+// the plant.
+constexpr double kLargestCommandValue = 1e100;
+
+template <typename Vector>
+void check_in_range(const Vector& values, int n, const char* what) {
+  for (int i = 0; i < n; ++i)
+    if (std::abs(values[i]) > kLargestCommandValue)
+      throw Error(std::string("atlas_command_t: ") + what + "[" + std::to_string(i) + "] = " +
+                  std::to_string(values[i]) + " is out of range (|value| <= 1e100)");
+}
+
 template <typename Names>
 void check_names(const Names& got, const std::vector<std::string>& expected, const char* message_type,
                  const char* field) {
@@ -172,6 +187,7 @@ void BotCoreCodec::check_command(const bot_core::atlas_command_t& msg) const {
   for (const auto& [field, name] : fields) {
     if (static_cast<int>(field->size()) != n) throw Error(std::string("atlas_command_t: ") + name + " has the wrong size");
     check_finite(*field, n, name);
+    check_in_range(*field, n, name);
   }
   if (static_cast<int>(msg.k_effort.size()) != n) throw Error("atlas_command_t: k_effort has the wrong size");
 }
