@@ -416,7 +416,7 @@ class MomentumControllerOptions:
     basis_vectors: int
     joint_regularization: float
     torque_limits: bool
-    hold_steps: int
+    fallback_time_constant: float
 
 class TaskFrame(enum.Enum):
     world = ...

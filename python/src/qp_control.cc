@@ -209,7 +209,7 @@ void init_control_impl(py::module_& m) {
       .def_readwrite("basis_vectors", &MomentumControllerOptions::basis_vectors)
       .def_readwrite("joint_regularization", &MomentumControllerOptions::joint_regularization)
       .def_readwrite("torque_limits", &MomentumControllerOptions::torque_limits)
-      .def_readwrite("hold_steps", &MomentumControllerOptions::hold_steps);
+      .def_readwrite("fallback_time_constant", &MomentumControllerOptions::fallback_time_constant);
 
   py::class_<MotionTask, std::shared_ptr<MotionTask>>(m, "MotionTask", "e(vdot) = J vdot + b, driven to zero.")
       .def_property_readonly("dimension", &MotionTask::dimension)

@@ -31,6 +31,9 @@ expect 2 "--dt 1e-300 s would take 1e\+301 steps" -- "$robodyn" simulate "$atlas
 expect 2 "Hz is out of range" -- "$robodyn" simulate "$atlas" --ground --control-rate 1e12
 expect 2 "Hz is out of range" -- "$robodyn" balance --headless --duration 1 --rate 1e9
 expect 2 "not a finite number" -- "$robodyn" balance --headless --push inf
+expect 2 "not a finite number" -- "$robodyn" balance --headless --push 10 --push-direction nan,0,0
+expect 2 "must not be zero" -- "$robodyn" balance --headless --push 10 --push-direction 0,0,0
+expect 2 "three numbers" -- "$robodyn" balance --headless --push 10 --push-direction 1,0
 expect 2 "not a finite number" -- "$robodyn" view "$acrobot" --height nan
 expect 2 "usage error" -- "$robodyn" simulate "$atlas" --no-such-option
 # --json: the error is also a JSON document on stdout.

@@ -2,12 +2,14 @@
 // allocates nothing, and degrades safely on infeasible problems and bad states.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <random>
 
 #include "allocation_counter.h"
 #include "atlas_scene.h"
 #include "robodyn/control/control.h"
+#include "robodyn/dynamics/inverse_dynamics.h"
 #include "robodyn/dynamics/jacobian.h"
 #include "robodyn/dynamics/mechanism_state_random.h"
 #include "robodyn/dynamics/momentum.h"
@@ -77,7 +79,8 @@ TEST(StandingController, OneStepSatisfiesTheQpConstraints) {
   external.tail<3>() += m * g;
   EXPECT_LT((rate - external).norm(), 1e-6 * m * 9.81);
 
-  // Feet: zero spatial acceleration.
+  // Feet: (almost) the damping law's spatial acceleration −20 V: a weighted task now, 1e5
+  // above the others.
   for (const char* foot : {"l_foot", "r_foot"}) {
     const BodyId b = scene.mechanism.find_body(foot);
     Mat6X<double> J(6, s.nv());
@@ -86,13 +89,16 @@ TEST(StandingController, OneStepSatisfiesTheQpConstraints) {
     Vec6<double> a = J * vdot;
     a.head<3>() += Jdv.ang;
     a.tail<3>() += Jdv.lin;
-    EXPECT_LT(a.norm(), 1e-7) << foot;
+    a.head<3>() += 20.0 * s.V_WB(b).ang;
+    a.tail<3>() += 20.0 * s.V_WB(b).lin;
+    EXPECT_LT(a.norm(), 2e-2 * (1 + 20.0 * (J * s.v()).norm())) << foot;
   }
-  // Posture joints follow their PD law exactly.
+  // Posture joints are weighted too: they follow their PD law up to what the other tasks
+  // need (here, at the nominal pose, the law asks −20 v).
   for (JointId j : controller.posture_joints()) {
     const Joint& joint = scene.mechanism.joint(j);
-    const double expected = 100.0 * (0.0 + 0.0) - 20.0 * s.v()[joint.v_index];  // q = q_ref here
-    EXPECT_NEAR(vdot[joint.v_index], expected, 1e-9) << joint.name;
+    const double expected = -20.0 * s.v()[joint.v_index];
+    EXPECT_NEAR(vdot[joint.v_index], expected, 0.5 + 0.5 * std::abs(expected)) << joint.name;
   }
   // The torques reproduce v̇ through the forward dynamics with the contact wrenches.
   EXPECT_GT(total_force.z(), 0.5 * m * 9.81);
@@ -118,33 +124,60 @@ TEST(StandingController, StepAllocatesNothing) {
   EXPECT_EQ(controller.momentum_controller().outcome(), ControlOutcome::solved);
 }
 
-TEST(MomentumBasedController, InfeasibleQpFallsBackWithoutNaN) {
+// With every motion task weighted, no state makes the QP infeasible: lifted 10 cm off the
+// ground, no contact point counts as touching, the best plan is the free fall, and the step
+// still solves (the old hard-task QP was infeasible here and replayed an old torque).
+TEST(MomentumBasedController, NoUsableContactStillSolves) {
   AtlasScene scene;
   StandingController controller(scene.mechanism, scene.contact.points(), scene.state,
-                                {.momentum = {.hold_steps = 3}});
+                                {.contact_activation_height = 0.004});
   MomentumBasedController& qp = controller.momentum_controller();
   VecX<double> tau = VecX<double>::Zero(scene.state.nv());
+  const int z = scene.mechanism.joint(0).q_index + 6;
+  scene.state.mutable_q()[z] += 0.1;
   controller.compute(0.0, scene.state, tau);
-  ASSERT_EQ(qp.outcome(), ControlOutcome::solved);
-  const VecX<double> good = tau;
-  // No contact may push, yet both feet must not accelerate: the robot cannot stop falling.
-  for (int i = 0; i < qp.num_contacts(); ++i) qp.contact(i).active = false;
-  for (int k = 0; k < 3; ++k) {
-    controller.compute(0.0, scene.state, tau);
-    EXPECT_EQ(qp.outcome(), ControlOutcome::held_last_command);
-    EXPECT_NE(qp.qp_status(), qp::QpStatus::kOptimal);
-    EXPECT_EQ(tau, good);
-  }
-  scene.state.mutable_v()[20] = 0.5;
-  controller.compute(0.0, scene.state, tau);
-  EXPECT_EQ(qp.outcome(), ControlOutcome::damped_hold);
-  EXPECT_TRUE(tau.allFinite());
-  EXPECT_DOUBLE_EQ(tau[20], -10.0 * 0.5);
-  EXPECT_EQ(qp.fallbacks(), 4);
-  // Back to normal as soon as the QP is feasible again.
-  for (int i = 0; i < qp.num_contacts(); ++i) qp.contact(i).active = true;
+  ASSERT_EQ(qp.outcome(), ControlOutcome::solved) << qp.qp_message();
+  EXPECT_EQ(qp.fallbacks(), 0);
+  for (int i = 0; i < qp.num_contacts(); ++i) EXPECT_FALSE(qp.contact(i).active);
+  for (int i = 0; i < qp.num_contacts(); ++i) EXPECT_LT(qp.contact_force(i).norm(), 1e-9);
+  // Nothing but gravity acts on the robot: its CoM falls with g.
+  Mat6X<double> A(6, scene.state.nv());
+  momentum_matrix(scene.state, A);
+  const Vec3<double> hdot = (A * qp.joint_accelerations()).tail<3>() + momentum_rate_bias(scene.state).lin;
+  EXPECT_LT((hdot - scene.mechanism.total_mass() * scene.mechanism.gravity()).norm(), 1e-6);
+  scene.state.mutable_q()[z] -= 0.1;
   controller.compute(0.0, scene.state, tau);
   EXPECT_EQ(qp.outcome(), ControlOutcome::solved);
+  for (int i = 0; i < qp.num_contacts(); ++i) EXPECT_TRUE(qp.contact(i).active);
+}
+
+// The fallback (a non-finite state, a failed solve) is bounded: never NaN, never beyond the
+// effort limits, and a damping that scales with the inertia it acts on.
+TEST(MomentumBasedController, FallbackIsBoundedDamping) {
+  AtlasScene scene;
+  // An iteration limit of 0 makes every solve fail.
+  StandingController controller(
+      scene.mechanism, scene.contact.points(), scene.state,
+      {.momentum = {.qp = {.solver = {.max_iterations = 0}, .method = qp::QpMethod::kActiveSet}}});
+  MomentumBasedController& qp = controller.momentum_controller();
+  VecX<double> tau = VecX<double>::Zero(scene.state.nv());
+  std::mt19937 rng(11);
+  std::normal_distribution<double> noise(0.0, 3.0);
+  for (int i = 0; i < scene.state.nv(); ++i) scene.state.mutable_v()[i] = noise(rng);
+  controller.compute(0.0, scene.state, tau);
+  ASSERT_EQ(qp.outcome(), ControlOutcome::damped_hold);
+  EXPECT_EQ(qp.fallbacks(), 1);
+  ASSERT_TRUE(tau.allFinite());
+  EXPECT_EQ(tau.head<6>().norm(), 0.0);
+  DynamicsResult<double> d(scene.mechanism);
+  mass_matrix_and_bias(scene.state, d);
+  const VecX<double> damping = -(d.mass_matrix * scene.state.v()) / 0.1;
+  for (const Joint& j : scene.mechanism.joints()) {
+    if (j.type == JointType::floating || j.nv != 1) continue;
+    const double limit = std::abs(j.limits.effort.at(0));
+    EXPECT_LE(std::abs(tau[j.v_index]), limit) << j.name;
+    EXPECT_DOUBLE_EQ(tau[j.v_index], std::clamp(damping[j.v_index], -limit, limit)) << j.name;
+  }
 }
 
 TEST(MomentumBasedController, NonFiniteStateNeverGivesNaNTorque) {
@@ -155,6 +188,7 @@ TEST(MomentumBasedController, NonFiniteStateNeverGivesNaNTorque) {
   controller.compute(0.0, scene.state, tau);
   EXPECT_EQ(controller.momentum_controller().outcome(), ControlOutcome::damped_hold);
   EXPECT_TRUE(tau.allFinite());
+  EXPECT_EQ(tau.norm(), 0.0);
 }
 
 TEST(MomentumBasedController, ZeroVelocityFreeFallAcceleratesTheBaseWithGravity) {
@@ -208,11 +242,10 @@ TEST(StandingController, ResetForgetsEarlierSteps) {
   AtlasScene scene;
   MechanismState<double> nominal = scene.state;
   StandingController fresh(scene.mechanism, scene.contact.points(), scene.state);
-  StandingController reused(scene.mechanism, scene.contact.points(), scene.state,
-                            {.momentum = {.hold_steps = 3}});
+  StandingController reused(scene.mechanism, scene.contact.points(), scene.state);
   VecX<double> tau_fresh = VecX<double>::Zero(nominal.nv()), tau = tau_fresh;
   fresh.compute(0.0, nominal, tau_fresh);
-  // History: a tumbling state (other active constraints), then an infeasible QP (fallback).
+  // History: a tumbling state (other active constraints), then a non-finite state (fallback).
   MechanismState<double> tumbling = scene.state;
   std::mt19937 rng(7);
   std::normal_distribution<double> normal(0.0, 0.5);
@@ -222,11 +255,10 @@ TEST(StandingController, ResetForgetsEarlierSteps) {
     EXPECT_EQ(reused.momentum_controller().outcome(), ControlOutcome::solved);
   }
   MomentumBasedController& qp = reused.momentum_controller();
-  for (int i = 0; i < qp.num_contacts(); ++i) qp.contact(i).active = false;
+  tumbling.mutable_v()[9] = std::numeric_limits<double>::quiet_NaN();
   reused.compute(0.0, tumbling, tau);
   ASSERT_NE(qp.outcome(), ControlOutcome::solved);
   ASSERT_GT(qp.fallbacks(), 0);
-  for (int i = 0; i < qp.num_contacts(); ++i) qp.contact(i).active = true;
   reused.reset();
   EXPECT_EQ(qp.outcome(), ControlOutcome::not_run);
   EXPECT_EQ(qp.steps(), 0);

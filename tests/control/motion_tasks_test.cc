@@ -91,8 +91,9 @@ TEST(MotionTasks, JacobiansAndBiasesMatchFiniteDifferences) {
   PointAccelerationTask point(atlas, hand, p_B);
   LinearMomentumRateTask linear(atlas);
   MomentumRateTask centroidal(atlas);
+  AngularMomentumRateTask angular(atlas);
   SpatialAccelerationTask relative(atlas, hand, foot);
-  for (MotionTask* t : std::initializer_list<MotionTask*>{&point, &linear, &centroidal, &relative})
+  for (MotionTask* t : std::initializer_list<MotionTask*>{&point, &linear, &centroidal, &angular, &relative})
     t->update(state, context);
 
   // Velocity-level quantities at time h along q(h) = q ⊕ (v h + ½ v̇ h²), v(h) = v + v̇ h.
@@ -136,6 +137,7 @@ TEST(MotionTasks, JacobiansAndBiasesMatchFiniteDifferences) {
   EXPECT_LT((point.error(vdot) - rate.head<3>()).norm(), 1e-5 * (1 + rate.head<3>().norm()));
   EXPECT_LT((linear.error(vdot) - rate.segment<3>(3)).norm(), 1e-5 * (1 + rate.segment<3>(3).norm()));
   EXPECT_LT((centroidal.error(vdot) - rate.segment<6>(6)).norm(), 1e-5 * (1 + rate.segment<6>(6).norm()));
+  EXPECT_LT((angular.error(vdot) - rate.segment<3>(6)).norm(), 1e-5 * (1 + rate.segment<3>(6).norm()));
   EXPECT_LT((relative.error(vdot) - rate.tail<6>()).norm(), 1e-5 * (1 + rate.tail<6>().norm()));
 }
 

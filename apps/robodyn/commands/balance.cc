@@ -2,6 +2,7 @@
 // in-process, or with --lcm as two processes (this one simulates; a forked
 // `robodyn balance-controller` controls) over LCM, in real time (or --lock-step). Optional push on the pelvis;
 // prints a summary (JSON with --json) and serves the browser viewer unless --headless.
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -18,6 +19,8 @@ using namespace robodyn;
 
 struct Options {
   scenarios::BalanceRunOptions run;
+  std::string push_direction = "1,0,0";
+  std::string sway_axis = "y";
   bool headless = false;
   bool view = false;
   bool json = false;
@@ -56,11 +59,44 @@ void print_text(const nlohmann::json& d) {
   std::cout << "  max effort ratio " << d["max_effort_ratio"].get<double>() << " (saturated ticks "
             << d["saturated_ticks"] << "), real-time factor " << d["real_time_factor"].get<double>() << "x, status "
             << d["status"].get<std::string>() << (d["standing"].get<bool>() ? " (standing)" : " (fell)") << "\n";
+  const auto& e = d["com_tracking_error"];
+  if (!e.is_null())
+    std::cout << "  CoM tracking error after 1 s: max " << e["max"].get<double>() * 1e3 << " mm, rms "
+              << e["rms"].get<double>() * 1e3 << " mm (sway amplitude " << e["amplitude"].get<double>() * 1e3
+              << " mm)\n";
   for (const auto& f : d["fallbacks"]) std::cout << "  note: " << f.get<std::string>() << "\n";
+}
+
+// "X,Y,Z": three finite numbers, not all zero (empty when it parses, else why not).
+std::string parse_direction(const std::string& text, Vec3<double>* out) {
+  std::stringstream in(text);
+  std::string item;
+  Vec3<double> d;
+  int k = 0;
+  while (std::getline(in, item, ',')) {
+    if (k == 3) return "expected three numbers X,Y,Z, got more in '" + text + "'";
+    if (std::string why = check_finite_number(item); !why.empty()) return why;
+    std::size_t used = 0;
+    try {
+      d[k] = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || item.find_first_not_of(" \t", used) != std::string::npos)
+      return "'" + item + "' is not a number";
+    if (!std::isfinite(d[k])) return "'" + item + "' is not a finite number";
+    ++k;
+  }
+  if (k != 3) return "expected three numbers X,Y,Z, got '" + text + "'";
+  if (!(d.norm() > 1e-9)) return "the direction must not be zero";
+  if (out) *out = d.normalized();
+  return "";
 }
 
 void run(const Options& opt) {
   scenarios::BalanceRunOptions o = opt.run;
+  parse_direction(opt.push_direction, &o.push_direction);
+  o.com_sway_axis = opt.sway_axis[0];
   o.view = !opt.headless || opt.view;
   o.spawn_controller = !o.lcm_url.empty();
   o.private_network = opt.private_network && (o.lcm_url.rfind("udpm://", 0) == 0 || o.lcm_url.rfind("mpudpm://", 0) == 0);
@@ -87,8 +123,18 @@ void setup(CLI::App& app) {
                 "made for the run (needs root), so no packet can leave the machine; the viewer still serves on "
                 "127.0.0.1. --no-private-network: use the current namespace (one you made with unshare --net)");
   cmd->add_option("--controller", o.run.controller, std::string("Balancing controller: ") + scenarios::kBalanceControllers);
-  cmd->add_option("--push", o.run.push, "Push the pelvis along +x with this force [N] for --push-duration s")
+  cmd->add_option("--push", o.run.push, "Push the pelvis along --push-direction with this force [N] for --push-duration s")
       ->check(CLI::Number);
+  cmd->add_option("--push-direction", o.push_direction,
+                  "Direction of the push, X,Y,Z in world axes (normalized; default 1,0,0: forward)")
+      ->check(CLI::Validator([](std::string& text) { return parse_direction(text, nullptr); }, "X,Y,Z"));
+  cmd->add_option("--com-sway", o.run.com_sway,
+                  "Sway the CoM target sinusoidally with this amplitude [m] (the QP controller tracks it; the JSON "
+                  "reports com_tracking_error after the first second)")
+      ->check(cli::finite_range(0.0, 0.2, "m"));
+  cmd->add_option("--com-sway-frequency", o.run.com_sway_frequency, "Frequency of the CoM sway [Hz]")
+      ->check(cli::positive_up_to(5.0, "Hz"));
+  cmd->add_option("--com-sway-axis", o.sway_axis, "Axis of the CoM sway: x or y")->check(CLI::IsMember({"x", "y"}));
   cmd->add_option("--push-time", o.run.push_time, "When the push starts [s]")->check(CLI::NonNegativeNumber);
   cmd->add_option("--push-duration", o.run.push_duration, "How long the push lasts [s]")->check(CLI::NonNegativeNumber);
   cmd->add_option("--rate", o.run.rate, "Controller rate [Hz]")->check(cli::rate_hz(false));

@@ -1,5 +1,6 @@
 #include "robodyn/control/momentum_based_controller.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "robodyn/common/error.h"
@@ -12,7 +13,6 @@ const char* control_outcome_name(ControlOutcome outcome) {
   switch (outcome) {
     case ControlOutcome::not_run: return "not run";
     case ControlOutcome::solved: return "solved";
-    case ControlOutcome::held_last_command: return "held last command";
     case ControlOutcome::damped_hold: return "damped hold";
   }
   return "?";
@@ -26,6 +26,8 @@ MomentumBasedController::MomentumBasedController(const Mechanism& mechanism, Mom
       dynamics_(mechanism) {
   if (options_.basis_vectors < 3)
     throw Error("MomentumBasedController: basis_vectors must be ≥ 3, got " + std::to_string(options_.basis_vectors));
+  if (!(options_.fallback_time_constant > 0) || !std::isfinite(options_.fallback_time_constant))
+    throw Error("MomentumBasedController: fallback_time_constant must be a positive time [s]");
   floating_ = mechanism.num_joints() > 0 && mechanism.joint(0).type == JointType::floating &&
               mechanism.joint(0).parent == 0;
   for (const Joint& j : mechanism.joints()) {
@@ -105,7 +107,6 @@ void MomentumBasedController::finalize() {
   torque_upper_ = VecX<double>::Zero(L);
   vdot_ = VecX<double>::Zero(nv);
   rho_ = VecX<double>::Zero(nr);
-  last_tau_ = VecX<double>::Zero(nv);
   wrenches_.assign(m.num_bodies(), Force<double>());
 
   qp::ProblemBuilder b;
@@ -235,16 +236,15 @@ bool MomentumBasedController::solve_and_compute_torque(MechanismState<double>& s
 
 void MomentumBasedController::fallback(MechanismState<double>& state, VecX<double>& tau) {
   ++fallbacks_;
-  if (have_good_tau_ && held_steps_ < options_.hold_steps) {
-    tau = last_tau_;
-    ++held_steps_;
-    outcome_ = ControlOutcome::held_last_command;
-    return;
-  }
-  tau.setZero();
-  const VecX<double>& v = state.v();
-  for (int i : actuated_) tau[i] = std::isfinite(v[i]) ? -options_.fallback_damping * v[i] : 0.0;
   outcome_ = ControlOutcome::damped_hold;
+  tau.setZero();
+  if (!state.q().allFinite() || !state.v().allFinite()) return;
+  mass_matrix_and_bias(state, dynamics_);
+  const double rate = 1.0 / options_.fallback_time_constant;
+  for (int i : actuated_) {
+    const double t = -rate * dynamics_.mass_matrix.row(i).dot(state.v());
+    tau[i] = std::isfinite(t) ? std::clamp(t, -effort_[i], effort_[i]) : 0.0;
+  }
 }
 
 void MomentumBasedController::compute(double, MechanismState<double>& state, VecX<double>& tau) {
@@ -254,9 +254,6 @@ void MomentumBasedController::compute(double, MechanismState<double>& state, Vec
     update_parameters(state);
     if (solve_and_compute_torque(state, tau)) {
       outcome_ = ControlOutcome::solved;
-      last_tau_ = tau;
-      have_good_tau_ = true;
-      held_steps_ = 0;
       return;
     }
   }
@@ -267,9 +264,6 @@ void MomentumBasedController::reset() {
   if (problem_) problem_->solver().forget_warm_start();
   outcome_ = ControlOutcome::not_run;
   steps_ = fallbacks_ = limit_violations_ = 0;
-  held_steps_ = 0;
-  have_good_tau_ = false;
-  last_tau_.setZero();
   vdot_.setZero();
   rho_.setZero();
 }

@@ -14,9 +14,17 @@
 // QP's contact wrenches, τ = M v̇* + c − Σ J_bᵀ w_b, the floating joint's entries set to 0.
 //
 // The QP is built once (finalize(), or the first compute()); a step only refreshes the
-// parameters and warm-starts the solver: no heap allocation per step. When the QP fails or
-// anything is not finite, compute() never returns NaN: it holds the last good torque (for at
-// most `hold_steps` steps) or else a damped hold −d·v, and counts the fallback.
+// parameters and warm-starts the solver: no heap allocation per step.
+//
+// Fallback. With weighted motion tasks the QP is feasible in every state (zero contact force
+// and zero torque is the free fall, which satisfies every hard row), so the fallback is for a
+// non-finite state or a numerical failure only. It does not replay an old torque: a torque
+// computed for another state can feed energy into the plant. It applies the bounded damping
+//     τ_a = clamp(−(M v)_a / T, ±effort)
+// on the actuated joints: in joint space it decays the velocities at the rate 1/T whatever a
+// link's inertia (a constant gain −d v on a light wrist is a pole far beyond what the
+// integrator's step can follow), and it can never exceed the actuators' limits. A non-finite
+// state gets τ = 0. Each such step is counted (fallbacks()) and outcome() says damped_hold.
 #pragma once
 
 #include <array>
@@ -37,13 +45,12 @@ struct MomentumControllerOptions {
   double joint_regularization = 0.05;  ///< r_j on every v̇ (QPControl's default)
   double multiplier_regularization = 1e-8;  ///< ε: the 3 × 4 basis leaves ‖Bρ‖² singular
   bool torque_limits = true;           ///< add the URDF effort limits as QP rows
-  int hold_steps = 30;                 ///< fallback: hold the last good τ this many steps
-  double fallback_damping = 10.0;      ///< then τ = −d v on actuated joints [N m s/rad]
+  double fallback_time_constant = 0.1;  ///< T of the damped fallback [s]
   qp::ProblemOptions qp;               ///< presolve and solver settings
 };
 
 /// What the last compute() did.
-enum class ControlOutcome { not_run, solved, held_last_command, damped_hold };
+enum class ControlOutcome { not_run, solved, damped_hold };
 const char* control_outcome_name(ControlOutcome outcome);
 
 class MomentumBasedController : public Controller<double> {
@@ -67,8 +74,7 @@ class MomentumBasedController : public Controller<double> {
 
   /// One control step: τ (nv) for the state. Never throws after finalize(); never NaN.
   void compute(double t, MechanismState<double>& state, VecX<double>& tau) override;
-  /// Forgets everything earlier steps left behind (the solver's warm start, the held torque,
-  /// the counters), so the next run computes exactly what a new controller would: a batch
+  /// Forgets everything earlier steps left behind (the solver's warm start, the counters), so the next run computes exactly what a new controller would: a batch
   /// worker reuses one controller for many runs. No allocation.
   void reset();
 
@@ -120,15 +126,13 @@ class MomentumBasedController : public Controller<double> {
   VecX<double> torque_lower_, torque_upper_;        // limits minus bias, per limited row
   std::vector<int> limited_;                        // v indices with finite effort limits
   VecX<double> effort_;                             // |limit| per v (inf where none)
-  VecX<double> vdot_, rho_, last_tau_;
+  VecX<double> vdot_, rho_;
   std::vector<Force<double>> wrenches_;             // per body, world
   std::unique_ptr<qp::Problem> problem_;
   std::optional<qp::Variable> vdot_var_, rho_var_;
 
   ControlOutcome outcome_ = ControlOutcome::not_run;
   long steps_ = 0, fallbacks_ = 0, limit_violations_ = 0;
-  int held_steps_ = 0;
-  bool have_good_tau_ = false;
 };
 
 }  // namespace robodyn::control

@@ -92,6 +92,16 @@ void MomentumRateTask::update(MechanismState<double>&, const ControlContext& c) 
   b_.tail<3>() = bias.lin - desired_.lin;
 }
 
+AngularMomentumRateTask::AngularMomentumRateTask(const Mechanism& m) : MotionTask(3, m.nv()) {}
+
+void AngularMomentumRateTask::update(MechanismState<double>&, const ControlContext& c) {
+  // The angular rows of MomentumRateTask (about the centre of mass).
+  // Written as two steps: a product inside a sum would be evaluated into a heap temporary.
+  J_.noalias() = -hat(c.com) * c.momentum_matrix.bottomRows<3>();
+  J_ += c.momentum_matrix.topRows<3>();
+  b_ = c.momentum_rate_bias.ang - c.com.cross(c.momentum_rate_bias.lin) - desired_;
+}
+
 JointAccelerationTask::JointAccelerationTask(const Mechanism& m, JointId joint)
     : MotionTask(joint >= 0 && joint < m.num_joints() ? m.joint(joint).nv : 0, m.nv()), joint_(joint) {
   if (joint < 0 || joint >= m.num_joints())

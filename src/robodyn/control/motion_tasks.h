@@ -9,6 +9,7 @@
 //   PointAccelerationTask     J_p v̇ + J̇_p v − p̈_des             (3: classical, world)
 //   LinearMomentumRateTask    A_lin v̇ + Ȧ_lin v − ḣ_lin,des      (3)
 //   MomentumRateTask          A_G v̇ + Ȧ_G v − ḣ_G,des            (6: about the centre of mass)
+//   AngularMomentumRateTask   its angular rows                  (3: k̇ about the centre of mass)
 //   JointAccelerationTask     v̇_joint − v̇_des                    (the joint's nv)
 // A joint task selects coordinates, so a hard one fixes variables and the QP presolve
 // removes them.
@@ -115,6 +116,19 @@ class MomentumRateTask : public MotionTask {
 
  private:
   Force<double> desired_;
+};
+
+class AngularMomentumRateTask : public MotionTask {
+ public:
+  /// The centroidal angular momentum rate k̇ alone, so that it can carry its own (small)
+  /// weight: damping k lets the upper body swing when the feet cannot take a push.
+  explicit AngularMomentumRateTask(const Mechanism& mechanism);
+  /// k̇_des [N m], world axes.
+  void set_desired(const Vec3<double>& kdot) { desired_ = kdot; }
+  void update(MechanismState<double>& state, const ControlContext& context) override;
+
+ private:
+  Vec3<double> desired_ = Vec3<double>::Zero();
 };
 
 class JointAccelerationTask : public MotionTask {

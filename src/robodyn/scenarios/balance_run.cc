@@ -15,6 +15,7 @@
 #include <optional>
 
 #include "robodyn/common/error.h"
+#include "robodyn/control/standing_controller.h"
 #include "robodyn/dynamics/momentum.h"
 #include "robodyn/lcm/lcm.h"
 #include "robodyn/lcm/private_network.h"
@@ -53,6 +54,39 @@ class TimedController : public Controller<double> {
  private:
   Controller<double>* inner_;
   lcm::CycleStats times_;
+};
+
+// A fallen robot has nothing left to balance. The run calls it a fall when the CoM is 0.3 m
+// below its target, or when the divergent component of motion ξ = c + ċ/ω₀ (dcm_com_law.h)
+// is more than 0.5 m from the nominal CoM horizontally: without a step, a DCM that far out
+// cannot be brought back (the feet reach ~0.15 m). From then on the run goes limp (τ = 0)
+// instead of letting a balancing controller push against a world its plan no longer
+// matches (feet on an edge, legs saturated), which made violent falls end as integrator
+// divergences. The run then completes and reports standing: false and fell_at.
+class FallGuard : public Controller<double> {
+ public:
+  FallGuard(Controller<double>& inner, const Vec3<double>& com0, double omega0)
+      : inner_(&inner), com0_(com0), omega0_(omega0) {}
+  void compute(double t, MechanismState<double>& state, VecX<double>& tau) override {
+    if (!fallen_) {
+      const Vec3<double> c = center_of_mass(state), xi = c + center_of_mass_velocity(state) / omega0_;
+      if (c.z() < com0_.z() - 0.3 || (xi - com0_).head<2>().norm() > 0.5) fallen_at_ = t, fallen_ = true;
+    }
+    inner_->compute(t, state, tau);
+    if (fallen_) tau.setZero();
+  }
+  double period() const override { return inner_->period(); }
+  // Ticks still reach the inner side (an LCM link keeps its clock), only its τ is dropped.
+  void tick(double t, MechanismState<double>& state) override { inner_->tick(t, state); }
+  bool failed() const override { return inner_->failed(); }
+  const char* message() const override { return inner_->message(); }
+  double fallen_at() const { return fallen_ ? fallen_at_ : -1.0; }
+
+ private:
+  Controller<double>* inner_;
+  Vec3<double> com0_;
+  double omega0_, fallen_at_ = -1.0;
+  bool fallen_ = false;
 };
 
 // What ticks the simulation: the controller in this process, or the LCM link to another one
@@ -100,11 +134,53 @@ void check_options(const BalanceRunOptions& o) {
     throw Error("--actuation-delay must be 1 to 4 ticks");
   if (!(o.controller_publish_delay_ms >= 0 && o.controller_publish_delay_ms < 1000))
     throw Error("--controller-delay-ms must be in [0, 1000) ms");
+  const double n = o.push_direction.norm();
+  if (!o.push_direction.allFinite() || !(n > 1e-9))
+    throw Error("--push-direction must be a finite, non-zero vector X,Y,Z");
+  if (!(o.com_sway >= 0 && o.com_sway <= 0.2)) throw Error("--com-sway must be in [0, 0.2] m");
+  if (!(o.com_sway_frequency > 0 && o.com_sway_frequency <= 5))
+    throw Error("--com-sway-frequency must be in (0, 5] Hz");
+  if (o.com_sway_axis != 'x' && o.com_sway_axis != 'y') throw Error("--com-sway-axis must be x or y");
+  if (o.com_sway > 0 && !o.lcm_url.empty())
+    throw Error("--com-sway runs the controller in-process only; leave out --lcm");
 }
+
+control::ComSway sway_of(const BalanceRunOptions& o) {
+  control::ComSway sway;
+  sway.amplitude = o.com_sway;
+  sway.frequency = o.com_sway_frequency;
+  sway.axis = o.com_sway_axis == 'x' ? Vec3<double>::UnitX() : Vec3<double>::UnitY();
+  return sway;
+}
+
+// The distance of the CoM from the run's CoM reference (the nominal CoM, swaying if asked),
+// sampled after the first second so that the start-up transient does not count.
+class ComTracking {
+ public:
+  ComTracking(const control::ComSway& sway, const Vec3<double>& c0) : sway_(sway), c0_(c0) {}
+  void update(double t, MechanismState<double>& s) {
+    if (t < 1.0) return;
+    const double e = (center_of_mass(s) - control::com_sway_reference(sway_, c0_, t).position).norm();
+    max_ = std::max(max_, e);
+    sum_squares_ += e * e;
+    ++count_;
+  }
+  json summary() const {
+    if (count_ == 0) return nullptr;
+    return {{"max", max_}, {"rms", std::sqrt(sum_squares_ / count_)}, {"samples", count_},
+            {"amplitude", sway_.amplitude}, {"frequency", sway_.frequency}};
+  }
+
+ private:
+  control::ComSway sway_;
+  Vec3<double> c0_;
+  double max_ = 0, sum_squares_ = 0;
+  long count_ = 0;
+};
 
 void set_up_in_process(const BalanceRunOptions& o, AtlasScene& scene, long expected_ticks,
                        ControllerSide& side) {
-  side.local = make_balance_controller(o.controller, scene.state, scene.contact);
+  side.local = make_balance_controller(o.controller, scene.state, scene.contact, {.sway = sway_of(o)});
   side.timed = std::make_unique<TimedController>(*side.local, expected_ticks);
   side.periodic =
       std::make_unique<PeriodicController<double>>(1.0 / o.rate, *side.timed, scene.mechanism.nv());
@@ -253,12 +329,16 @@ json run_balance(const BalanceRunOptions& o) {
   side.saturating = std::make_unique<SaturatingController>(*side.periodic, scene.mechanism);
   PushOptions push;
   push.body = scene.mechanism.find_body("pelvis");
-  push.force = Vec3<double>(o.push, 0, 0);
+  const Vec3<double> direction = o.push_direction.normalized();
+  push.force = o.push * direction;
   push.start = o.push_time;
   push.duration = o.push_duration;
-  PushDisturbance disturbed(side.saturating.get(), push);
-  Controller<double>* controller =
-      o.push != 0 ? static_cast<Controller<double>*>(&disturbed) : side.saturating.get();
+  const Vec3<double> com0 = center_of_mass(state);
+  // ω₀ = √(g / h), h the CoM height above the lowest contact point.
+  const double feet_z = contact_point_positions(state, scene.contact).row(2).minCoeff();
+  FallGuard guard(*side.saturating, com0, std::sqrt(scene.mechanism.gravity().norm() / (com0.z() - feet_z)));
+  PushDisturbance disturbed(&guard, push);
+  Controller<double>* controller = o.push != 0 ? static_cast<Controller<double>*>(&disturbed) : &guard;
 
   SimulationOptions<double> so;
   so.integrator = IntegratorKind::rk4;
@@ -270,6 +350,7 @@ json run_balance(const BalanceRunOptions& o) {
   so.realtime_rate = timing_name(o) == "real-time" ? 0.0 : pacing(o);
   StandingMonitor monitor(state, &scene.contact);
   const double com_target = center_of_mass(state).z();
+  ComTracking tracking(sway_of(o), center_of_mass(state));
 
   std::ostream& info = o.quiet ? std::cerr : std::cout;
   std::optional<LivePlayback> playback;
@@ -283,6 +364,7 @@ json run_balance(const BalanceRunOptions& o) {
   so.on_sample = [&](double t, MechanismState<double>& s) {
     if (memory_start < 0 && t >= std::min(1.0, 0.5 * o.duration)) memory_start = resident_memory_kb();
     monitor.update(s);
+    tracking.update(t, s);
     if (playback) playback->on_sample(t, s);
     return !g_interrupted;
   };
@@ -329,7 +411,10 @@ json run_balance(const BalanceRunOptions& o) {
        {{"force", o.push},
         {"start", o.push_time},
         {"duration", o.push_duration},
+        {"direction", {direction.x(), direction.y(), direction.z()}},
         {"body", "pelvis"}}},
+      {"com_tracking_error", tracking.summary()},
+      {"fell_at", guard.fallen_at() >= 0 ? json(guard.fallen_at()) : json(nullptr)},
       {"rt_priority", o.rt_priority},
       {"cpu", o.cpu},
       {"fallbacks", fallbacks},
@@ -349,6 +434,8 @@ json run_balance(const BalanceRunOptions& o) {
   } else {
     doc["controller_compute_us"] = stats_json(side.timed->times());
     doc["commands_applied"] = result.controller_ticks;
+    if (auto* qp = dynamic_cast<control::StandingController*>(side.local.get()))
+      doc["controller_fallbacks"] = qp->momentum_controller().fallbacks();
   }
   if (!o.cycle_log.empty()) {
     write_cycle_log(o.cycle_log, side.link ? side.link->round_trip_times() : side.timed->times());

@@ -26,9 +26,15 @@ struct BalanceRunOptions {
   bool lock_step = false;
   int actuation_delay = 1;     ///< real time: ticks from a state to its command's first use
   double timeout_ms = 50.0;    ///< lock step: wait per tick; real time: controller lost after this
-  double push = 0.0;           ///< horizontal push on the pelvis [N] (along +x)
+  double push = 0.0;           ///< push on the pelvis [N] along push_direction
+  Vec3<double> push_direction = Vec3<double>::UnitX();  ///< world, made unit (not zero)
   double push_time = 1.0;      ///< [s]
   double push_duration = 0.1;  ///< [s]
+  /// A CoM sway target (amplitude 0: none): tracked by the QP controller, measured for any
+  /// (com_tracking_error after the first second).
+  double com_sway = 0.0;            ///< amplitude [m]
+  double com_sway_frequency = 0.5;  ///< [Hz]
+  char com_sway_axis = 'y';         ///< 'x' or 'y'
   bool view = false;
   int port = -1;
   double linger = 0.0;  ///< with view: keep serving afterwards [s] (−1: until Ctrl-C)
