@@ -26,7 +26,8 @@ std::vector<Scenario> sweep(int forces, int directions, double duration = 0.4) {
       s.urdf = atlas();
       s.duration = duration;
       const double angle = 2 * std::numbers::pi * d / directions;
-      const double force = 100.0 + 150.0 * f;
+      // Up to 1600 N: the QP controller stands through every push of 550 N or less.
+      const double force = 100.0 + 500.0 * f;
       s.push.force = {force * std::cos(angle), force * std::sin(angle), 0.0};
       s.push.start = 0.1;
       s.push.duration = 0.1;

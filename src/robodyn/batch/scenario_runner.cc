@@ -35,7 +35,7 @@ struct ScenarioRunner::Rig {
       control::StandingControllerOptions o;
       o.pelvis = settings.pelvis;
       o.feet = settings.feet;
-      o.com = control::PdGains::critically_damped(settings.com_kp);
+      o.com_stiffness = settings.com_kp;  // the DCM law's CoM error stiffness
       o.pelvis_orientation = control::PdGains::critically_damped(settings.pelvis_kp);
       o.posture = {settings.posture_kp, settings.posture_kd};
       o.mu = settings.mu;

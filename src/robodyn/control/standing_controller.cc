@@ -57,6 +57,7 @@ StandingController::StandingController(const Mechanism& m, const std::vector<Con
   const double height = com_target_.z() - ground;
   if (!(height > 1e-3)) throw Error("StandingController: the nominal CoM is not above the feet");
   options_.com.omega0 = std::sqrt(m.gravity().norm() / height);
+  if (options_.com_stiffness > 0) options_.com.k_dcm = options_.com_stiffness / options_.com.omega0;
   controller_.finalize();
 }
 

@@ -34,6 +34,9 @@ struct StandingControllerOptions {
   std::string pelvis = "pelvis";
   std::vector<std::string> feet = {"l_foot", "r_foot"};
   DcmGains com;                                    ///< ω₀ is set from the nominal CoM height
+  /// > 0: k_ξ = com_stiffness / ω₀, i.e. the CoM error's stiffness k_ξ ω₀ [1/s²] is given
+  /// (the batch runner's com_kp) rather than the DCM gain.
+  double com_stiffness = 0.0;
   Vec3<double> com_offset = Vec3<double>::Zero();  ///< c_ref − nominal CoM [m]
   ComSway sway;                                    ///< a moving CoM reference (off by default)
   /// Weights, each per squared unit of its task: (m/s²)² for the CoM acceleration ḣ/m,
