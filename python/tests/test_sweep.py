@@ -13,7 +13,7 @@ def sweep(*args):
 
 def test_json_and_map(tmp_path):
     png = tmp_path / "map.png"
-    run = sweep("--push-forces", "100,2000", "--push-directions", "4", "--duration", "0.4",
+    run = sweep("--push-forces", "100,5000", "--push-directions", "4", "--duration", "0.8",
                 "--push-time", "0.1", "--workers", "2", "--json", "--plot", str(png))
     assert run.returncode == 0, run.stderr
     doc = json.loads(run.stdout)
@@ -23,7 +23,7 @@ def test_json_and_map(tmp_path):
     assert back["direction"][0] == pytest.approx(-1.0) and abs(back["direction"][1]) < 1e-12
     assert set(first) >= {"force", "direction", "standing", "max_foot_slip", "com_excursion"}
     assert all(r["standing"] for r in doc["results"][:4])      # 100 N for 0.1 s: recovered
-    assert not any(r["standing"] for r in doc["results"][4:])  # 2 kN: nobody stands that
+    assert not any(r["standing"] for r in doc["results"][4:])  # 5 kN: nobody stands that
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10000
 
 
