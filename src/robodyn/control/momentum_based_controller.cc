@@ -28,8 +28,7 @@ MomentumBasedController::MomentumBasedController(const Mechanism& mechanism, Mom
     throw Error("MomentumBasedController: basis_vectors must be ≥ 3, got " + std::to_string(options_.basis_vectors));
   if (!(options_.fallback_time_constant > 0) || !std::isfinite(options_.fallback_time_constant))
     throw Error("MomentumBasedController: fallback_time_constant must be a positive time [s]");
-  floating_ = mechanism.num_joints() > 0 && mechanism.joint(0).type == JointType::floating &&
-              mechanism.joint(0).parent == 0;
+  floating_ = mechanism.floating_base() != nullptr;
   for (const Joint& j : mechanism.joints()) {
     if (j.type == JointType::floating && j.parent == 0) continue;
     for (int k = 0; k < j.nv; ++k) actuated_.push_back(j.v_index + k);

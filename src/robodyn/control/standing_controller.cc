@@ -11,7 +11,7 @@ StandingController::StandingController(const Mechanism& m, const std::vector<Con
                                        MechanismState<double>& nominal, StandingControllerOptions options)
     : options_(std::move(options)), controller_(m, options_.momentum), pelvis_(m.find_body(options_.pelvis)) {
   if (&nominal.mechanism() != &m) throw Error("StandingController: the nominal state belongs to another mechanism");
-  if (m.num_joints() == 0 || m.joint(0).type != JointType::floating)
+  if (!m.floating_base())
     throw Error("StandingController: '" + m.name() + "' needs a floating root joint");
   std::vector<BodyId> feet;
   for (const std::string& name : options_.feet) feet.push_back(m.find_body(name));
