@@ -6,7 +6,7 @@
 namespace robodyn {
 
 void throw_singular_joint(const Mechanism& m, BodyId body, const char* algorithm) {
-  throw Error(std::string(algorithm) + ": joint '" + m.joint(m.body(body).joint).name + "' (moving body '" +
+  throw SingularJointError(std::string(algorithm) + ": joint '" + m.joint(m.body(body).joint).name + "' (moving body '" +
               m.body(body).name +
               "') sees a singular articulated inertia (no mass or inertia beyond it, or an invalid one); "
               "expected mass beyond every moving joint");

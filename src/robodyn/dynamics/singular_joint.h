@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "robodyn/common/dual.h"
+#include "robodyn/common/error.h"
 #include "robodyn/model/mechanism.h"
 
 namespace robodyn {
@@ -48,7 +49,14 @@ bool has_vanishing_pivot(const MatN& D, const T& scale) {
   }
 }
 
-/// Throws "`algorithm`: joint 'NAME' (moving body 'BODY') sees a singular articulated inertia …".
+/// What the throws below throw: a robodyn::Error, distinct so that the simulator can tell a
+/// singular model (at the start) from a run whose state diverged into one (mid-run).
+class SingularJointError : public Error {
+ public:
+  using Error::Error;
+};
+
+/// Throws SingularJointError "`algorithm`: joint 'NAME' (moving body 'BODY') sees a singular articulated inertia …".
 [[noreturn]] void throw_singular_joint(const Mechanism& m, BodyId body, const char* algorithm);
 /// The same for velocity coordinate `dof` (names the joint that owns it).
 [[noreturn]] void throw_singular_coordinate(const Mechanism& m, int dof, const char* algorithm);

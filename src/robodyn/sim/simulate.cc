@@ -11,6 +11,7 @@
 #include "robodyn/common/error.h"
 #include "robodyn/common/interrupt.h"
 #include "robodyn/common/option_checks.h"
+#include "robodyn/dynamics/singular_joint.h"
 #include "robodyn/sim/rosenbrock.h"
 
 namespace robodyn {
@@ -234,7 +235,20 @@ SimulationResult<T> simulate(MechanismState<T>& state, double final_time, Contro
     if (period > 0) target = std::min(target, next_tick * period);
     if (sample > 0 && !dense) target = std::min(target, next_sample * sample);
     x_prev = x;
-    const double h = integrator->step(t, x, target - t);
+    double h = 0;
+    try {
+      h = integrator->step(t, x, target - t);
+    } catch (const SingularJointError& e) {
+      // At the first step the model itself is singular: the caller's error. Later, a state
+      // that has run away (a fall, an explosive controller) made the articulated inertia
+      // numerically singular: the run diverged, and says where.
+      if (t <= 0) throw;
+      out.status = SimulationStatus::diverged;
+      out.message = "simulation diverged at t = " + std::to_string(t) + " s: " + e.what() +
+                    "; last good state kept";
+      x = x_prev;
+      break;
+    }
     if (h <= 0) {
       if (ode.non_finite_torque_index() >= 0) {
         std::ostringstream msg;
